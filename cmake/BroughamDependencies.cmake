@@ -1,0 +1,11 @@
+# Every dependency comes from a Debian 12 package (see README.md, .ci/install-deps).
+find_package(glm REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian's OpenImageIOConfig.cmake names /usr/include/opencv4 and fails without OpenCV's
+# headers, so OpenImageIO (and stb, which has no CMake config) come through pkg-config.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)

@@ -1,0 +1,17 @@
+# `cmake --install` puts headers, brougham_core, the executable and a CMake package in place:
+# find_package(brougham) then gives brougham::brougham_core.
+include(CMakePackageConfigHelpers)
+
+install(DIRECTORY include/brougham TYPE INCLUDE)
+install(TARGETS brougham_core EXPORT broughamTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS brougham RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT broughamTargets NAMESPACE brougham::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/brougham)
+configure_package_config_file(cmake/broughamConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/broughamConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/brougham)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/broughamConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/broughamConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/broughamConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/brougham)

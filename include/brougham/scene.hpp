@@ -1,0 +1,93 @@
+#pragma once
+// A scene as the TOML file describes it (see docs/scene-format.md), validated.
+//
+// Every value here has been checked: finite numbers, unit orientations, positive sizes,
+// near < far and so on. Angles are radians here (degrees in the file). Paths are absolute or
+// relative to the current directory (the file's are resolved relative to the scene file).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "brougham/camera.hpp"
+#include "brougham/diagnostics.hpp"
+#include "brougham/transform.hpp"
+
+namespace brougham {
+
+// Largest accepted image side, in pixels. It bounds the framebuffer's memory and keeps the
+// rasterizer's 64-bit edge functions exact (see raster/setup.hpp).
+inline constexpr int max_image_side = 16384;
+
+struct ImageSettings {
+    int width = 640;
+    int height = 360;
+    glm::vec3 background{0, 0, 0}; // linear RGB
+    int samples = 1;               // 1 or 4
+    float exposure = 0;            // stops, applied before the sRGB encode
+};
+
+enum class LightType { directional, point, ambient };
+
+struct Light {
+    LightType type = LightType::directional;
+    glm::vec3 direction{0, -1, 0}; // directional: the way the light travels (unit length)
+    glm::vec3 position{0, 0, 0};   // point
+    glm::vec3 color{1, 1, 1};      // linear RGB
+    float intensity = 1;
+    bool shadows = false;
+    FileLoc where;
+};
+
+enum class Shading { unlit, lambert, blinn_phong, normals };
+enum class CullMode { back, front, none };
+enum class NormalsMode { automatic, file, flat, smooth };
+
+// The scene's inline material: each key present overrides the MTL's value.
+struct MaterialOverride {
+    std::optional<Shading> shading;
+    std::optional<glm::vec3> color; // linear RGB
+    std::optional<std::filesystem::path> texture;
+    std::optional<glm::vec3> specular;
+    std::optional<float> shininess;
+};
+
+struct SceneObject {
+    std::filesystem::path mesh; // resolved against the scene file's folder
+    FileLoc where;              // of the [[object]] table (for messages)
+    FileLoc mesh_where;         // of its `mesh` value
+    Transform transform;
+    bool fit = false; // centre the mesh and scale it into a unit sphere before the transform
+    NormalsMode normals = NormalsMode::automatic;
+    MaterialOverride material;
+    CullMode cull = CullMode::back;
+};
+
+// `[test]`: per-scene golden tolerances (unset: the compare defaults).
+struct GoldenTolerances {
+    std::optional<double> fail, fail_percent, hard_fail, warn;
+    std::vector<int> frames;
+};
+
+struct Scene {
+    std::filesystem::path file; // the scene file itself
+    ImageSettings image;
+    Camera camera;
+    std::vector<Light> lights;
+    std::vector<SceneObject> objects;
+    GoldenTolerances test;
+};
+
+// Parses and validates a scene. Throws brougham::Error naming file:line:col and the key for
+// anything invalid; tolerable oddities (a non-unit quaternion) go to `diagnostics`.
+Scene parse_scene_file(const std::filesystem::path& file, Diagnostics& diagnostics);
+
+// The same for text in memory; `file` names it in messages and anchors relative paths.
+Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
+                       Diagnostics& diagnostics);
+
+} // namespace brougham

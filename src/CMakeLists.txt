@@ -1,0 +1,27 @@
+# brougham_core: everything but the command line. One .cpp per public header.
+file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER core_sources EXCLUDE REGEX "/cli/")
+configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/brougham/version.hpp @ONLY)
+
+add_library(brougham_core STATIC ${core_sources})
+add_library(brougham::brougham_core ALIAS brougham_core)
+target_include_directories(brougham_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(brougham_core PUBLIC cxx_std_20)
+# Determinism (DESIGN §6): no contraction into FMA, here and in consumers that instantiate the
+# header-only raster loop with their own shaders. No -ffast-math, no -march=native.
+target_compile_options(brougham_core PUBLIC -ffp-contract=off)
+target_link_libraries(brougham_core
+  PUBLIC glm::glm TBB::tbb
+  PRIVATE $<BUILD_INTERFACE:brougham_warnings> tinyobjloader::tinyobjloader tomlplusplus::tomlplusplus
+          PkgConfig::OIIO PkgConfig::STB)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/brougham/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/brougham)
+
+# The thin executable: argument parsing and messages only.
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(brougham ${cli_sources})
+target_link_libraries(brougham PRIVATE brougham_core brougham_warnings CLI11::CLI11)
+set_target_properties(brougham PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One GoogleTest binary for every unit test (tests/*_test.cpp).
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
+                                         ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_executable(brougham_tests ${unit_sources})
+target_link_libraries(brougham_tests PRIVATE brougham_core brougham_warnings GTest::gtest_main
+                                             tinyobjloader::tinyobjloader PkgConfig::OIIO)
+target_include_directories(brougham_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(brougham_tests PRIVATE
+  BROUGHAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BROUGHAM_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models"
+  BROUGHAM_EXECUTABLE="$<TARGET_FILE:brougham>")
+add_dependencies(brougham_tests brougham)
+gtest_discover_tests(brougham_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# Integration, golden and fuzz tests register themselves from their own files.
+file(GLOB extra_cmake CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(f ${extra_cmake})
+  include(${f})
+endforeach()
