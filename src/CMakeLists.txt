@@ -24,4 +24,5 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/brougham/version.hpp
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(brougham ${cli_sources})
 target_link_libraries(brougham PRIVATE brougham_core brougham_warnings CLI11::CLI11)
+target_include_directories(brougham PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(brougham PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

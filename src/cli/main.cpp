@@ -3,20 +3,48 @@
 
 #include <CLI/CLI.hpp>
 
+#include <exception>
 #include <iostream>
+#include <vector>
 
+#include "brougham/diagnostics.hpp"
 #include "brougham/version.hpp"
+#include "cli/command.hpp"
+#include "cli/commands.hpp"
+
+namespace brougham::cli {
+
+void print_warning(const std::string& message) {
+    std::cerr << "brougham: warning: " << message << '\n';
+}
+void print_error(const std::string& message) { std::cerr << "brougham: error: " << message << '\n'; }
+
+} // namespace brougham::cli
 
 int main(int argc, char** argv) {
+    using namespace brougham::cli;
     CLI::App app{"brougham: a CPU software rasterizer"};
     app.set_version_flag("--version", std::string("brougham ") + brougham::version);
     app.require_subcommand(0, 1);
+    const std::vector<Subcommand> subcommands = add_all_commands(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
-        return code == 0 ? 0 : 64; // usage errors are 64 (EX_USAGE)
+        return code == 0 ? 0 : 64; // every usage error is 64 (EX_USAGE)
     }
-    if (argc == 1) std::cout << app.help();
+    for (const Subcommand& s : subcommands) {
+        if (!s.app->parsed()) continue;
+        try {
+            return s.action();
+        } catch (const brougham::Error& e) {
+            print_error(e.what());
+            return 1;
+        } catch (const std::exception& e) {
+            print_error(e.what());
+            return 1;
+        }
+    }
+    std::cout << app.help();
     return 0;
 }

@@ -1,0 +1,36 @@
+#pragma once
+// A resolved image, ready to be written: one value per pixel, row 0 at the top.
+
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace brougham {
+
+// An extra named channel set written to EXR (`--aov normal` → normal.X, normal.Y, normal.Z).
+struct Aov {
+    std::string name;                  // e.g. "normal", "object_id"
+    std::vector<std::string> channels; // e.g. {"X", "Y", "Z"} or {"id"}
+    std::vector<float> values;         // pixel-major: values[pixel * channels.size() + c]
+};
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<glm::vec3> color; // linear RGB, background included
+    std::vector<float> coverage;  // 1 where geometry was drawn, else 0 (fraction under MSAA)
+    std::vector<float> depth;     // planar depth (−z in camera space), +inf where nothing drawn
+    std::vector<Aov> aovs;
+
+    // Written as EXR attributes (Imath is row-vector: GLM's column-major memory as is).
+    glm::mat4 world_to_camera{1.0f};
+    glm::mat4 world_to_ndc{1.0f};
+    std::string scene_path;
+    float exposure = 0; // stops, applied before the sRGB encode of 8-bit outputs
+
+    std::size_t pixel_count() const { return std::size_t(width) * std::size_t(height); }
+};
+
+} // namespace brougham
