@@ -1,0 +1,91 @@
+#pragma once
+// Pixel stage: one triangle at one pixel whose covered samples are known.
+//
+//   count the fragment (overdraw) → depth test each covered sample (early, before shading) →
+//   shade once at the pixel centre → write colour, depth and object id of the samples that
+//   passed (nothing when the shader discards).
+// Both rasterizers call this with the same coverage mask, so they write the same bits.
+
+#include <algorithm>
+#include <cstdint>
+#include <optional>
+
+#include "brougham/raster/draw_call.hpp"
+#include "brougham/raster/render_target.hpp"
+#include "brougham/raster/sample_pattern.hpp"
+#include "brougham/raster/shader.hpp"
+#include "brougham/raster/triangle_setup.hpp"
+
+namespace brougham::raster {
+
+// Window position of sample s of pixel (x, y), in pixels.
+inline float sample_x(int x, const FixedPoint2& offset) {
+    return float(x) + float(offset.x) / float(subpixel_scale);
+}
+inline float sample_y(int y, const FixedPoint2& offset) {
+    return float(y) + float(offset.y) / float(subpixel_scale);
+}
+
+// Depth of a plane at a sample, clamped to the depth range.
+inline float depth_at(const Plane& depth, float x, float y) {
+    return std::min(std::max(depth.at(x, y), 0.0f), 1.0f);
+}
+
+// The varyings at the shading point, perspective-correct: (a/w plane) / (1/w plane).
+template <class V, int N>
+Fragment<V> interpolate_fragment(const SetupTriangle<N>& tri, float x, float y) {
+    Fragment<V> f;
+    f.position = {x, y};
+    f.front_facing = tri.front_facing;
+    f.inv_w_ = tri.inv_w.at(x, y);
+    f.inv_w_plane_ = &tri.inv_w;
+    f.varying_planes_ = tri.varyings.data();
+    if constexpr (N > 0) {
+        float values[N];
+        for (int k = 0; k < N; ++k) values[k] = tri.varyings[k].at(x, y) / f.inv_w_;
+        std::memcpy(&f.varyings, values, sizeof values);
+    }
+    return f;
+}
+
+template <Shader S, int N>
+void shade_pixel(const S& shader, const SetupTriangle<N>& tri, int x, int y, std::uint32_t covered,
+                 const DrawSettings& settings, const RenderTarget& target,
+                 std::uint64_t& fragments) {
+    ++fragments;
+    const std::size_t pixel = target.pixel(x, y);
+    ++target.overdraw[pixel];
+
+    // Early depth test, per covered sample.
+    const auto pattern = sample_pattern(target.samples);
+    const std::size_t first_sample = pixel * std::size_t(target.samples);
+    float depth[4];
+    std::uint32_t passed = 0;
+    for (int s = 0; s < target.samples; ++s) {
+        if (!(covered & (1u << s))) continue;
+        depth[s] = depth_at(tri.depth, sample_x(x, pattern[s]), sample_y(y, pattern[s]));
+        if (depth[s] < target.depths[first_sample + s]) passed |= 1u << s;
+    }
+    if (!passed) return;
+
+    // Shade once, at the pixel centre (the sample itself at 1×).
+    using V = typename S::Varyings;
+    const Fragment<V> fragment = interpolate_fragment<V>(tri, float(x) + 0.5f, float(y) + 0.5f);
+    glm::vec4 color;
+    if constexpr (std::same_as<decltype(shader.fragment(fragment)), std::optional<glm::vec4>>) {
+        const std::optional<glm::vec4> shaded = shader.fragment(fragment);
+        if (!shaded) return; // discarded: no depth, no colour
+        color = *shaded;
+    } else {
+        color = shader.fragment(fragment);
+    }
+
+    for (int s = 0; s < target.samples; ++s) {
+        if (!(passed & (1u << s))) continue;
+        target.depths[first_sample + s] = depth[s];
+        target.colors[first_sample + s] = color;
+        target.object_ids[first_sample + s] = settings.object_id;
+    }
+}
+
+} // namespace brougham::raster

@@ -1,0 +1,19 @@
+#pragma once
+// A quantity that is linear in screen space: f(x, y) = c + a·(x − rx) + b·(y − ry).
+//
+// Depth (z/w), 1/w and each varying/w are such planes. (rx, ry) is the integer corner of the
+// triangle's pixel bounding box, so x − rx is small and exact and c stays well conditioned even
+// for triangles far from the origin. Every rasterizer evaluates a plane at the sample itself,
+// with exactly this expression and operation order — never by incremental stepping and never
+// with FMA (-ffp-contract=off) — so two rasterizers, or two SIMD lanes, get the same bits.
+
+namespace brougham::raster {
+
+struct Plane {
+    float a = 0, b = 0, c = 0; // df/dx, df/dy (per pixel), f at the reference point
+    float rx = 0, ry = 0;      // reference point (integers)
+
+    float at(float x, float y) const { return (a * (x - rx) + b * (y - ry)) + c; }
+};
+
+} // namespace brougham::raster

@@ -1,0 +1,68 @@
+#pragma once
+// Primitive stage: assemble triangles, drop non-finite ones, clip, set up and cull, in
+// submission order. Both rasterizers run exactly this code, so they see the same triangles.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "brougham/raster/clipping.hpp"
+#include "brougham/raster/draw_call.hpp"
+#include "brougham/raster/draw_stats.hpp"
+#include "brougham/raster/triangle_setup.hpp"
+
+namespace brougham::raster {
+
+inline bool is_finite(const glm::vec4& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w);
+}
+
+// Triangles [first, last) of the index buffer; calls emit(const SetupTriangle<N>&) for every
+// triangle that survives, in order (a clipped triangle may yield several).
+template <int N, class Emit>
+void run_primitive_stage(const ClipVertex<N>* vertices, const std::uint32_t* indices,
+                         std::size_t first, std::size_t last, Viewport viewport,
+                         const DrawSettings& settings, DrawStats& stats, Emit&& emit) {
+    const GuardBand band = GuardBand::for_viewport(viewport.width, viewport.height);
+    SetupTriangle<N> setup;
+    for (std::size_t t = first; t < last; ++t) {
+        ++stats.triangles_in;
+        const ClipVertex<N>& a = vertices[indices[3 * t + 0]];
+        const ClipVertex<N>& b = vertices[indices[3 * t + 1]];
+        const ClipVertex<N>& c = vertices[indices[3 * t + 2]];
+        if (!is_finite(a.position) || !is_finite(b.position) || !is_finite(c.position)) {
+            ++stats.nonfinite;
+            continue;
+        }
+        const ClippedPolygon<N> polygon = clip_triangle(a, b, c, band);
+        if (polygon.count == 0) {
+            ++stats.rejected;
+            continue;
+        }
+        if (polygon.clipped) ++stats.clipped;
+        // The clipped polygon is convex: fan it from its first vertex.
+        for (int i = 1; i + 1 < polygon.count; ++i) {
+            switch (setup_triangle(polygon.vertices[0], polygon.vertices[i],
+                                   polygon.vertices[i + 1], viewport, settings.cull,
+                                   settings.mirrored, setup)) {
+            case SetupOutcome::visible:
+                emit(setup);
+                break;
+            case SetupOutcome::culled:
+                ++stats.culled;
+                break;
+            case SetupOutcome::degenerate:
+                ++stats.degenerate;
+                break;
+            case SetupOutcome::nonfinite:
+                ++stats.nonfinite;
+                break;
+            case SetupOutcome::offscreen:
+                ++stats.rejected;
+                break;
+            }
+        }
+    }
+}
+
+} // namespace brougham::raster

@@ -1,0 +1,73 @@
+#pragma once
+// The reference rasterizer: scalar, single-threaded, one sample at a time — the textbook
+// version and the oracle the tiled rasterizer must match bit for bit.
+//
+// The stage list of one draw:
+//   vertex stage     every mesh vertex through shader.vertex()            (vertex_stage.hpp)
+//   primitive stage  assemble, drop non-finite, clip, snap, cull, set up  (primitive_stage.hpp)
+//   raster stage     every sample of the triangle's pixel box: inside all three edges? (below)
+//   pixel stage      early depth, shade at the pixel centre, write        (pixel_stage.hpp)
+
+#include <vector>
+
+#include "brougham/framebuffer.hpp"
+#include "brougham/mesh.hpp"
+#include "brougham/raster/draw_call.hpp"
+#include "brougham/raster/draw_stats.hpp"
+#include "brougham/raster/pixel_stage.hpp"
+#include "brougham/raster/primitive_stage.hpp"
+#include "brougham/raster/stage_timer.hpp"
+#include "brougham/raster/vertex_stage.hpp"
+
+namespace brougham::raster {
+
+// Bit s set when sample s of pixel (x, y) is inside the triangle. Sample positions are
+// integers in sub-pixel units, so this test is exact: the pixel centre is x·256 + 128.
+template <int N>
+std::uint32_t coverage_mask(const SetupTriangle<N>& tri, int x, int y, int samples) {
+    std::uint32_t mask = 0;
+    const auto pattern = sample_pattern(samples);
+    for (int s = 0; s < samples; ++s) {
+        const std::int64_t px = std::int64_t(x) * subpixel_scale + pattern[s].x;
+        const std::int64_t py = std::int64_t(y) * subpixel_scale + pattern[s].y;
+        if (tri.covers(px, py)) mask |= 1u << s;
+    }
+    return mask;
+}
+
+class ReferenceRasterizer {
+public:
+    template <Shader S>
+    void draw(const Mesh& mesh, const S& shader, const DrawSettings& settings, Framebuffer& fb,
+              DrawStats& stats) const {
+        StageTimer timer;
+        std::vector<ClipVertexOf<S>> vertices(mesh.vertex_count());
+        run_vertex_stage(shader, mesh, 0, mesh.vertex_count(), vertices.data());
+        stats.ms_vertex += timer.lap_ms();
+
+        const RenderTarget target = RenderTarget::of(fb);
+        const Viewport viewport{fb.width(), fb.height()};
+        double ms_raster = 0;
+        run_primitive_stage(vertices.data(), mesh.indices.data(), 0, mesh.triangle_count(),
+                            viewport, settings, stats, [&](const auto& tri) {
+                                StageTimer raster_timer;
+                                rasterize(shader, tri, settings, target, stats);
+                                ms_raster += raster_timer.lap_ms();
+                            });
+        stats.ms_clip_setup += timer.lap_ms() - ms_raster;
+        stats.ms_raster += ms_raster;
+    }
+
+    // Every sample of the pixel box, in scanline order.
+    template <Shader S, int N>
+    static void rasterize(const S& shader, const SetupTriangle<N>& tri,
+                          const DrawSettings& settings, const RenderTarget& target,
+                          DrawStats& stats) {
+        for (int y = tri.min_y; y <= tri.max_y; ++y)
+            for (int x = tri.min_x; x <= tri.max_x; ++x)
+                if (const std::uint32_t mask = coverage_mask(tri, x, y, target.samples))
+                    shade_pixel(shader, tri, x, y, mask, settings, target, stats.fragments);
+    }
+};
+
+} // namespace brougham::raster

@@ -1,0 +1,90 @@
+#pragma once
+// What a shader is: a small struct with uniforms as members, a typed `Varyings` struct, and
+// two functions the rasterizer calls.
+//
+//   struct MyShader {
+//       struct Varyings { glm::vec3 normal; glm::vec2 uv; }; // floats only
+//       glm::mat4 clip_from_object;                            // uniforms: plain members
+//       ShadedVertex<Varyings> vertex(const VertexAttributes& in) const;
+//       glm::vec4 fragment(const Fragment<Varyings>& f) const; // or std::optional<glm::vec4>:
+//   };                                                         // std::nullopt discards
+//
+// The shader is a template parameter of the raster loop: no virtual call or std::function per
+// fragment, and a course exercise adds a shader without touching the rasterizer.
+
+#include <concepts>
+#include <cstring>
+#include <optional>
+#include <type_traits>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "brougham/raster/plane.hpp"
+
+namespace brougham::raster {
+
+// One mesh vertex as the vertex shader sees it (object space). Missing attributes are zero,
+// except colour, which is white.
+struct VertexAttributes {
+    glm::vec3 position{0, 0, 0};
+    glm::vec3 normal{0, 0, 0};
+    glm::vec2 uv{0, 0};
+    glm::vec3 color{1, 1, 1};
+};
+
+template <class V>
+struct ShadedVertex {
+    glm::vec4 clip_position{0, 0, 0, 1};
+    V varyings{};
+};
+
+// How many floats a varyings struct holds (an empty struct holds none).
+template <class V>
+inline constexpr int varying_count = std::is_empty_v<V> ? 0 : int(sizeof(V) / sizeof(float));
+
+// A fragment: the varyings interpolated perspective-correctly at the shading point (the pixel
+// centre), with analytic screen-space derivatives on demand.
+template <class V>
+struct Fragment {
+    V varyings{};
+    glm::vec2 position{0, 0}; // window position of the shading point, y down
+    bool front_facing = true;
+
+    // (∂/∂x, ∂/∂y) per pixel of varying component `component` (its float index in V), from
+    // the planes: for u = P/Q with P = u/w and Q = 1/w, ∂u/∂x = (∂P/∂x − u ∂Q/∂x) / Q.
+    glm::vec2 gradient(int component) const {
+        const float u = component_value(component);
+        const Plane& p = varying_planes_[component];
+        return {(p.a - u * inv_w_plane_->a) / inv_w_, (p.b - u * inv_w_plane_->b) / inv_w_};
+    }
+
+    // Set by the rasterizer.
+    const Plane* varying_planes_ = nullptr;
+    const Plane* inv_w_plane_ = nullptr;
+    float inv_w_ = 1;
+
+private:
+    float component_value(int component) const {
+        float v;
+        std::memcpy(&v, reinterpret_cast<const char*>(&varyings) + sizeof(float) * component,
+                    sizeof v);
+        return v;
+    }
+};
+
+template <class S>
+concept Shader = requires(const S& s, const VertexAttributes& a,
+                          const Fragment<typename S::Varyings>& f) {
+    typename S::Varyings;
+    requires std::is_trivially_copyable_v<typename S::Varyings>;
+    requires std::is_empty_v<typename S::Varyings> || sizeof(typename S::Varyings) %
+            sizeof(float) ==
+        0;
+    { s.vertex(a) } -> std::same_as<ShadedVertex<typename S::Varyings>>;
+    requires std::same_as<decltype(s.fragment(f)), glm::vec4> ||
+        std::same_as<decltype(s.fragment(f)), std::optional<glm::vec4>>;
+};
+
+} // namespace brougham::raster

@@ -1,0 +1,42 @@
+#pragma once
+// Vertex stage: each mesh vertex (SoA arrays) through the shader's vertex() to a ClipVertex.
+
+#include <cstddef>
+#include <cstring>
+
+#include "brougham/mesh.hpp"
+#include "brougham/raster/clip_vertex.hpp"
+#include "brougham/raster/shader.hpp"
+
+namespace brougham::raster {
+
+template <class S>
+using ClipVertexOf = ClipVertex<varying_count<typename S::Varyings>>;
+
+inline VertexAttributes fetch_vertex(const Mesh& mesh, std::size_t i) {
+    VertexAttributes a;
+    a.position = mesh.positions[i];
+    if (!mesh.normals.empty()) a.normal = mesh.normals[i];
+    if (!mesh.uvs.empty()) a.uv = mesh.uvs[i];
+    if (!mesh.colors.empty()) a.color = mesh.colors[i];
+    return a;
+}
+
+template <Shader S>
+ClipVertexOf<S> shade_vertex(const S& shader, const Mesh& mesh, std::size_t i) {
+    const ShadedVertex<typename S::Varyings> shaded = shader.vertex(fetch_vertex(mesh, i));
+    ClipVertexOf<S> out;
+    out.position = shaded.clip_position;
+    if constexpr (varying_count < typename S::Varyings >> 0)
+        std::memcpy(out.varyings.data(), &shaded.varyings, sizeof out.varyings);
+    return out;
+}
+
+// Vertices [begin, end) of `mesh` into out[begin, end).
+template <Shader S>
+void run_vertex_stage(const S& shader, const Mesh& mesh, std::size_t begin, std::size_t end,
+                      ClipVertexOf<S>* out) {
+    for (std::size_t i = begin; i < end; ++i) out[i] = shade_vertex(shader, mesh, i);
+}
+
+} // namespace brougham::raster
