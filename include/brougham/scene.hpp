@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -56,6 +57,34 @@ struct MaterialOverride {
     std::optional<float> shininess;
 };
 
+// `[animation]`: frame f (0-based) shows time f / fps seconds.
+struct AnimationSettings {
+    double fps = 24;
+    int frames = 1;
+};
+
+// Longest accepted animation; it bounds `--frames` and `[test] frames`.
+inline constexpr int max_animation_frames = 1'000'000;
+
+// One `[[object.keyframe]]`. Each channel (position, orientation, scale) is interpolated over
+// the keyframes that set it (lerp, slerp for orientation) and held before the first and after
+// the last; a channel no keyframe sets keeps the object's own value.
+struct Keyframe {
+    double time = 0; // seconds, ≥ 0, strictly increasing along the object's keyframes
+    std::optional<glm::vec3> position;
+    std::optional<Quaternion> orientation; // unit length
+    std::optional<glm::vec3> scale;        // no component zero
+    FileLoc where;
+};
+
+// `spin = { axis, degrees_per_second }`: starting from the object's orientation, each frame
+// applies the rotation of one frame's worth (about the world axis) with total = local * total,
+// renormalizing when needed. Never combined with keyframes that set orientation.
+struct Spin {
+    glm::vec3 axis{0, 1, 0}; // unit length
+    float radians_per_second = 0;
+};
+
 struct SceneObject {
     std::filesystem::path mesh; // resolved against the scene file's folder
     FileLoc where;              // of the [[object]] table (for messages)
@@ -65,6 +94,8 @@ struct SceneObject {
     NormalsMode normals = NormalsMode::automatic;
     MaterialOverride material;
     CullMode cull = CullMode::back;
+    std::vector<Keyframe> keyframes; // in time order; empty: static (or spinning)
+    std::optional<Spin> spin;
 };
 
 // `[test]`: per-scene golden tolerances (unset: the compare defaults).
@@ -80,14 +111,21 @@ struct Scene {
     std::vector<Light> lights;
     std::vector<SceneObject> objects;
     GoldenTolerances test;
+    std::optional<AnimationSettings> animation; // empty: a still image (frame 0 only)
 };
 
 // Parses and validates a scene. Throws brougham::Error naming file:line:col and the key for
 // anything invalid; tolerable oddities (a non-unit quaternion) go to `diagnostics`.
-Scene parse_scene_file(const std::filesystem::path& file, Diagnostics& diagnostics);
+//
+// `overrides` are `--set` texts, "key.path=value" with a TOML value (`camera.fov_y=30`,
+// `object.0.orientation.angle=45`, `camera.projection="orthographic"`), applied in order to
+// the document before validation. Messages about an overridden value are located at
+// "--set <text>" instead of file:line:col.
+Scene parse_scene_file(const std::filesystem::path& file, Diagnostics& diagnostics,
+                       std::span<const std::string> overrides = {});
 
 // The same for text in memory; `file` names it in messages and anchors relative paths.
 Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
-                       Diagnostics& diagnostics);
+                       Diagnostics& diagnostics, std::span<const std::string> overrides = {});
 
 } // namespace brougham
