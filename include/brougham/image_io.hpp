@@ -1,0 +1,86 @@
+#pragma once
+// Image files in and out.
+//
+// Output format follows the extension (case-insensitive):
+//   .png          RGB 8-bit, linear colour × 2^exposure, clamped, sRGB-encoded by table
+//                 (stb_image_write; PNG cannot carry metadata, so nothing else is written)
+//   .exr          half R,G,B (linear, no exposure, no clamp), half A = coverage, float Z =
+//                 planar depth (+inf where nothing was drawn), float AOV channels
+//                 "<aov>.<channel>", and the attributes worldToCamera and worldToNDC
+//                 (TypeMatrix44: GLM's column-major memory as is, which is what Imath's
+//                 row-vector convention reads as the same transform), Software = "brougham
+//                 <version>" and brougham:scene = the scene path
+//   .tif .tiff .hdr  linear float RGB through OpenImageIO
+//   .jpg .jpeg .bmp .tga .ppm  8-bit sRGB RGB (after exposure) through OpenImageIO
+// Any other extension is an Error. In every format a NaN colour component is written as 0
+// and counted. Every write is atomic (atomic_file.hpp): on failure the target is untouched
+// and brougham::Error("<path>: <reason>") is thrown.
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "brougham/image.hpp"
+#include "brougham/srgb.hpp"
+
+namespace brougham {
+
+// What a write did that a user may want to know (reported by `render --stats`).
+struct WriteSummary {
+    std::size_t nan_components = 0; // NaN colour components written as 0
+};
+
+// Writes `image` in the format its extension names (see above). The image must be
+// consistent: color has width·height entries; coverage and depth have width·height entries
+// or are empty (then EXR omits A or Z); each AOV has width·height·channels values.
+WriteSummary write_image(const Image& image, const std::filesystem::path& path);
+
+// True when write_image knows the extension of `path`.
+bool is_writable_image_path(const std::filesystem::path& path);
+
+// A one-channel 8-bit PNG of the values as they are (e.g. `--view overdraw` counts).
+void write_png_gray8(std::span<const std::uint8_t> values, int width, int height,
+                     const std::filesystem::path& path);
+
+// An RGB 8-bit PNG of float pixels: sRGB-encoded after exposure (images) or raw
+// round(255·v) (debug views of data). Returns the NaN components written as 0.
+WriteSummary write_png_rgb8(std::span<const glm::vec3> pixels, int width, int height,
+                            const std::filesystem::path& path, PixelEncoding encoding,
+                            float exposure_stops = 0);
+
+// An RGB 8-bit PNG of ready-made interleaved bytes (3 per pixel).
+void write_png_rgb8(std::span<const std::uint8_t> rgb, int width, int height,
+                    const std::filesystem::path& path);
+
+// Pixels as a file holds them, converted to float: 8-bit files give code/255 (decoded from
+// the file, *not* linearized), float files their values. Row 0 is the top.
+struct FloatImage {
+    int width = 0;
+    int height = 0;
+    std::vector<std::string> channels; // names as the file gives them, e.g. R, G, B, A, Z
+    std::vector<float> values;         // interleaved: values[(y·width + x)·channels + c]
+
+    std::size_t channel_count() const { return channels.size(); }
+    std::size_t pixel_count() const { return std::size_t(width) * std::size_t(height); }
+    float at(int x, int y, std::size_t c) const {
+        return values[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * channels.size() + c];
+    }
+    // Index of the named channel, or -1.
+    int find_channel(const std::string& name) const;
+};
+
+// Reads the first subimage of any file OpenImageIO can read. Throws Error("<path>: <reason>")
+// when it cannot (missing, unreadable, corrupt, unknown format).
+FloatImage read_image(const std::filesystem::path& path);
+
+// Writes a FloatImage as it is: .png → 8-bit raw round(255·v) (1, 2, 3 or 4 channels); any
+// other extension OpenImageIO writes → float where the format allows, else 8-bit raw.
+// Atomic like every write. Used for heatmaps and for tests that need files of exact values.
+void write_float_image(const FloatImage& image, const std::filesystem::path& path);
+
+} // namespace brougham

@@ -1,0 +1,133 @@
+// `brougham compare NEW REF`: the golden-image decision table on two files (exit code = verdict).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "brougham/diagnostics.hpp"
+#include "brougham/image_compare.hpp"
+#include "cli/command.hpp"
+
+namespace brougham::cli {
+
+namespace {
+
+struct CompareOptions {
+    std::filesystem::path new_path;
+    std::filesystem::path reference_path;
+    CompareThresholds thresholds;
+    std::filesystem::path diff_path;
+    bool json = false;
+};
+
+constexpr const char* decision_table = R"(Decision table (exit code: verdict):
+  3 MISMATCH    sizes or channel sets differ
+  4 FILE ERROR  a file cannot be read (or --diff cannot be written)
+  0 PASS        every decoded value identical, or every difference <= --warn
+  A pixel FAILS when any channel differs by more than --fail, and WARNS when its
+  largest difference is above --warn but not above --fail.
+  2 FAILURE     failing pixels > --fail-percent % of the image, or any channel
+                differs by more than --hard-fail
+  1 WARNING     some pixel fails or warns, within those limits
+Values compare as the files decode them (8-bit as code/255). The same infinity,
+or NaN, on both sides is equal; any other non-finite difference is a FAILURE.
+--diff writes a heatmap: black where equal, inferno up to --hard-fail.)";
+
+std::string number(double v, const char* format = "%.6g") {
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, format, v);
+    return buffer;
+}
+
+void print_text(const CompareOptions& o, const CompareResult& r) {
+    std::string channels;
+    for (const std::string& c : r.channels) channels += (channels.empty() ? "" : ",") + c;
+    std::cout << "new:            " << o.new_path.string() << '\n'
+              << "reference:      " << o.reference_path.string() << '\n'
+              << "size:           " << r.width << "x" << r.height << ", channels " << channels
+              << '\n';
+    if (r.identical) {
+        std::cout << "identical:      yes\n";
+    } else {
+        std::cout << "mean error:     " << number(r.mean_error) << '\n'
+                  << "RMS error:      " << number(r.rms_error) << '\n'
+                  << "max error:      " << number(r.max_error) << " at pixel (" << r.max_x << ", "
+                  << r.max_y << ") channel " << r.max_channel << '\n'
+                  << "PSNR:           " << number(r.psnr, "%.2f") << " dB\n";
+    }
+    std::cout << "failing pixels: " << r.failing_pixels << " ("
+              << number(r.failing_percent(), "%.4g") << " %, limit "
+              << number(o.thresholds.fail_percent) << " %; above " << number(o.thresholds.fail)
+              << ")\n"
+              << "warning pixels: " << r.warning_pixels << " (above " << number(o.thresholds.warn)
+              << ")\n"
+              << "verdict:        " << verdict_name(r.verdict) << " (exit " << int(r.verdict)
+              << ")\n";
+}
+
+int run_compare(const CompareOptions& o) {
+    CompareResult result = compare_files(o.new_path, o.reference_path, o.thresholds);
+    if (result.verdict == Verdict::mismatch)
+        result.reason = o.new_path.string() + ": cannot compare with " + o.reference_path.string() +
+                        ": " + result.reason;
+
+    if (!o.diff_path.empty() && result.verdict != Verdict::file_error &&
+        result.verdict != Verdict::mismatch) {
+        try {
+            HeatmapOptions heatmap;
+            if (o.thresholds.hard_fail > 0) heatmap.full_scale = o.thresholds.hard_fail;
+            // Read again rather than keep both images alive through compare_files' API.
+            write_heatmap(read_image(o.new_path), read_image(o.reference_path), o.diff_path,
+                          heatmap);
+        } catch (const Error& e) {
+            result.verdict = Verdict::file_error;
+            result.reason = e.what();
+        }
+    }
+
+    if (o.json)
+        std::cout << to_json(result, o.thresholds) << std::endl;
+    else if (result.verdict != Verdict::file_error && result.verdict != Verdict::mismatch)
+        print_text(o, result);
+    if (!result.reason.empty()) print_error(result.reason);
+    return int(result.verdict);
+}
+
+} // namespace
+
+Subcommand add_compare_command(CLI::App& app) {
+    auto options = std::make_shared<CompareOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "compare", "Compare a new image with a reference (golden) image; the exit code is the "
+                   "verdict");
+    sub->add_option("NEW", options->new_path, "The new image (any format OpenImageIO reads)")
+        ->required();
+    sub->add_option("REF", options->reference_path, "The reference image")->required();
+    sub->add_option("--fail", options->thresholds.fail,
+                    "A pixel fails when a channel differs by more than this")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    sub->add_option("--fail-percent", options->thresholds.fail_percent,
+                    "FAILURE when more than this percentage of pixels fail")
+        ->check(CLI::Range(0.0, 100.0))
+        ->capture_default_str();
+    sub->add_option("--hard-fail", options->thresholds.hard_fail,
+                    "FAILURE when any channel differs by more than this")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    sub->add_option("--warn", options->thresholds.warn,
+                    "A pixel warns when a channel differs by more than this")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    sub->add_option("--diff", options->diff_path,
+                    "Write a difference heatmap here (.png, .exr, ...; written atomically)");
+    sub->add_flag("--json", options->json, "Print the result as one JSON object");
+    sub->footer(decision_table);
+    return {sub, [options] { return run_compare(*options); }};
+}
+
+} // namespace brougham::cli

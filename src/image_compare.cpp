@@ -1,0 +1,305 @@
+// The decision table of image_compare.hpp, on top of OpenImageIO's ImageBufAlgo::compare.
+//
+// OIIO computes the statistics (mean, RMS, PSNR, max and its place, warn/fail pixel counts);
+// the decision is ours, because OIIO 2.4's idiff returns 2 for a size mismatch and never warns
+// when no pixel fails. Non-finite values are settled here before OIIO sees them: its compare
+// counts the first unmatched non-finite value as the max error without counting it as a
+// failure, and inf − inf would poison its sums.
+#include "brougham/image_compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include "brougham/diagnostics.hpp"
+
+namespace brougham {
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+bool same_value(float a, float b) {
+    return a == b || (std::isnan(a) && std::isnan(b));
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string s;
+    for (const std::string& n : names) s += (s.empty() ? "" : ",") + n;
+    return s.empty() ? "(none)" : s;
+}
+
+// Where each channel of `new_image` lives in `reference`, or a reason they cannot be compared.
+std::string match_channels(const FloatImage& new_image, const FloatImage& reference,
+                           std::vector<std::size_t>& reference_channel) {
+    if (new_image.width != reference.width || new_image.height != reference.height)
+        return "sizes differ: new is " + std::to_string(new_image.width) + "x" +
+               std::to_string(new_image.height) + ", reference is " +
+               std::to_string(reference.width) + "x" + std::to_string(reference.height);
+    std::vector<std::string> a = new_image.channels, b = reference.channels;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    if (a != b)
+        return "channels differ: new has " + joined(new_image.channels) + ", reference has " +
+               joined(reference.channels);
+    reference_channel.clear();
+    for (const std::string& name : new_image.channels)
+        reference_channel.push_back(std::size_t(reference.find_channel(name)));
+    return {};
+}
+
+void check_thresholds(const CompareThresholds& t) {
+    for (double v : {t.fail, t.fail_percent, t.hard_fail, t.warn})
+        if (!(v >= 0)) throw std::invalid_argument("compare thresholds must be >= 0");
+}
+
+} // namespace
+
+const char* verdict_name(Verdict verdict) {
+    switch (verdict) {
+    case Verdict::pass:
+        return "PASS";
+    case Verdict::warning:
+        return "WARNING";
+    case Verdict::failure:
+        return "FAILURE";
+    case Verdict::mismatch:
+        return "MISMATCH";
+    case Verdict::file_error:
+        return "FILE ERROR";
+    }
+    return "?";
+}
+
+CompareResult compare_images(const FloatImage& new_image, const FloatImage& reference,
+                             const CompareThresholds& thresholds) {
+    check_thresholds(thresholds);
+    CompareResult result;
+    result.width = new_image.width;
+    result.height = new_image.height;
+    result.channels = new_image.channels;
+    std::vector<std::size_t> ref_channel;
+    result.reason = match_channels(new_image, reference, ref_channel);
+    if (!result.reason.empty()) {
+        result.verdict = Verdict::mismatch;
+        return result;
+    }
+
+    // Settle non-finite values, pixel by pixel: equal ones become 0 on both sides; a pixel
+    // with an unmatched one is taken out of OIIO's view (zeroed on both sides) and counted
+    // here as failing with an infinite error.
+    const std::size_t n = new_image.pixel_count(), nch = new_image.channel_count();
+    std::vector<float> a(n * nch), b(n * nch);
+    bool identical = true;
+    std::size_t unmatched_pixels = 0;
+    for (std::size_t p = 0; p < n; ++p) {
+        bool unmatched = false;
+        std::size_t unmatched_channel = 0;
+        for (std::size_t c = 0; c < nch; ++c) {
+            const float va = new_image.values[p * nch + c];
+            const float vb = reference.values[p * reference.channel_count() + ref_channel[c]];
+            const bool same = same_value(va, vb);
+            identical = identical && same;
+            const bool finite = std::isfinite(va) && std::isfinite(vb);
+            a[p * nch + c] = same && !finite ? 0.0f : va;
+            b[p * nch + c] = same && !finite ? 0.0f : vb;
+            if (!same && !finite && !unmatched) {
+                unmatched = true;
+                unmatched_channel = c;
+            }
+        }
+        if (!unmatched) continue;
+        std::fill_n(a.begin() + std::ptrdiff_t(p * nch), nch, 0.0f);
+        std::fill_n(b.begin() + std::ptrdiff_t(p * nch), nch, 0.0f);
+        if (unmatched_pixels++ == 0) {
+            result.max_x = int(p % std::size_t(new_image.width));
+            result.max_y = int(p / std::size_t(new_image.width));
+            result.max_channel = new_image.channels[unmatched_channel];
+        }
+    }
+    result.identical = identical;
+    if (identical) {
+        result.verdict = Verdict::pass;
+        result.psnr = infinity;
+        return result;
+    }
+
+    OIIO::ImageSpec spec(new_image.width, new_image.height, int(nch), OIIO::TypeDesc::FLOAT);
+    const OIIO::ImageBuf buf_a(spec, a.data()), buf_b(spec, b.data());
+    const OIIO::ImageBufAlgo::CompareResults stats =
+        OIIO::ImageBufAlgo::compare(buf_a, buf_b, float(thresholds.fail), float(thresholds.warn));
+    if (unmatched_pixels > 0) {
+        result.mean_error = result.rms_error = result.max_error = infinity;
+        result.psnr = -infinity;
+    } else {
+        result.mean_error = stats.meanerror;
+        result.rms_error = stats.rms_error;
+        result.psnr = stats.PSNR;
+        result.max_error = stats.maxerror;
+        result.max_x = stats.maxx;
+        result.max_y = stats.maxy;
+        result.max_channel = new_image.channels[std::size_t(stats.maxc)];
+    }
+    // OIIO's nwarn counts every pixel above `warn`, failing ones included.
+    result.failing_pixels = std::size_t(stats.nfail) + unmatched_pixels;
+    result.warning_pixels = stats.nwarn > stats.nfail ? std::size_t(stats.nwarn - stats.nfail) : 0;
+
+    const double failing_limit = thresholds.fail_percent / 100.0 * double(n);
+    if (double(result.failing_pixels) > failing_limit || result.max_error > thresholds.hard_fail)
+        result.verdict = Verdict::failure;
+    else if (result.failing_pixels > 0 || stats.nwarn > 0)
+        result.verdict = Verdict::warning;
+    else
+        result.verdict = Verdict::pass;
+    return result;
+}
+
+CompareResult compare_files(const std::filesystem::path& new_path,
+                            const std::filesystem::path& reference_path,
+                            const CompareThresholds& thresholds) {
+    check_thresholds(thresholds);
+    FloatImage images[2];
+    const std::filesystem::path* paths[2] = {&new_path, &reference_path};
+    for (int i = 0; i < 2; ++i) {
+        try {
+            images[i] = read_image(*paths[i]);
+        } catch (const Error& e) {
+            CompareResult result;
+            result.verdict = Verdict::file_error;
+            result.reason = e.what();
+            return result;
+        }
+    }
+    return compare_images(images[0], images[1], thresholds);
+}
+
+namespace {
+
+std::string json_number(double v) {
+    if (!std::isfinite(v)) return "null";
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.9g", v);
+    return buffer;
+}
+
+std::string json_string(const std::string& s) {
+    std::string out = "\"";
+    for (const char ch : s) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += ch;
+        } else if (c < 0x20) {
+            char buffer[8];
+            std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+            out += buffer;
+        } else {
+            out += ch;
+        }
+    }
+    return out + '"';
+}
+
+} // namespace
+
+std::string to_json(const CompareResult& r, const CompareThresholds& t) {
+    std::string channels;
+    for (const std::string& c : r.channels)
+        channels += (channels.empty() ? "" : ", ") + json_string(c);
+    std::string j = "{";
+    j += "\"verdict\": " + json_string(verdict_name(r.verdict));
+    j += ", \"exit_code\": " + std::to_string(int(r.verdict));
+    if (!r.reason.empty()) j += ", \"reason\": " + json_string(r.reason);
+    if (r.verdict != Verdict::file_error) {
+        j +=
+            ", \"width\": " + std::to_string(r.width) + ", \"height\": " + std::to_string(r.height);
+        j += ", \"channels\": [" + channels + "]";
+    }
+    if (r.verdict != Verdict::file_error && r.verdict != Verdict::mismatch) {
+        j += ", \"identical\": " + std::string(r.identical ? "true" : "false");
+        j += ", \"mean_error\": " + json_number(r.mean_error);
+        j += ", \"rms_error\": " + json_number(r.rms_error);
+        j += ", \"psnr_db\": " + json_number(r.psnr);
+        j += ", \"max_error\": " + json_number(r.max_error);
+        j += ", \"max_pixel\": [" + std::to_string(r.max_x) + ", " + std::to_string(r.max_y) + "]";
+        j += ", \"max_channel\": " + json_string(r.max_channel);
+        j += ", \"failing_pixels\": " + std::to_string(r.failing_pixels);
+        j += ", \"failing_percent\": " + json_number(r.failing_percent());
+        j += ", \"warning_pixels\": " + std::to_string(r.warning_pixels);
+        j += ", \"pixels\": " + std::to_string(r.pixel_count());
+    }
+    j += ", \"thresholds\": {\"fail\": " + json_number(t.fail) +
+         ", \"fail_percent\": " + json_number(t.fail_percent) +
+         ", \"hard_fail\": " + json_number(t.hard_fail) + ", \"warn\": " + json_number(t.warn) +
+         "}";
+    return j + "}";
+}
+
+FloatImage make_heatmap(const FloatImage& new_image, const FloatImage& reference,
+                        const HeatmapOptions& options) {
+    std::vector<std::size_t> ref_channel;
+    const std::string why = match_channels(new_image, reference, ref_channel);
+    if (!why.empty()) throw Error("cannot draw a difference heatmap: " + why);
+
+    // Largest channel difference per pixel, then its place on the colour map.
+    const std::size_t n = new_image.pixel_count(), nch = new_image.channel_count();
+    std::vector<double> difference(n, 0.0);
+    std::vector<float> position(n);
+    for (std::size_t p = 0; p < n; ++p) {
+        for (std::size_t c = 0; c < nch; ++c) {
+            const float va = new_image.values[p * nch + c];
+            const float vb = reference.values[p * reference.channel_count() + ref_channel[c]];
+            if (same_value(va, vb)) continue;
+            const double d = std::isfinite(va) && std::isfinite(vb)
+                                 ? std::abs(double(va) - double(vb))
+                                 : infinity;
+            difference[p] = std::max(difference[p], d);
+        }
+        const double t = options.full_scale > 0 ? difference[p] / options.full_scale
+                                                : (difference[p] > 0 ? 1.0 : 0.0);
+        position[p] = float(std::min(t, 1.0));
+    }
+
+    OIIO::ImageSpec spec(new_image.width, new_image.height, 1, OIIO::TypeDesc::FLOAT);
+    const OIIO::ImageBuf positions(spec, position.data());
+    const OIIO::ImageBuf colored = OIIO::ImageBufAlgo::color_map(positions, 0, options.color_map);
+    if (colored.has_error() || colored.nchannels() != 3)
+        throw Error("cannot draw a difference heatmap with colour map '" + options.color_map +
+                    "': " + colored.geterror());
+
+    FloatImage heatmap;
+    heatmap.width = new_image.width;
+    heatmap.height = new_image.height;
+    heatmap.channels = {"R", "G", "B"};
+    heatmap.values.resize(n * 3);
+    colored.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, heatmap.values.data());
+    // Black means "equal" and nothing else: clear equal pixels, and lift a differing pixel
+    // whose colour would quantize to black (maps that start at black) to the first grey.
+    for (std::size_t p = 0; p < n; ++p) {
+        float* rgb = &heatmap.values[p * 3];
+        if (difference[p] == 0) {
+            std::fill_n(rgb, 3, 0.0f);
+        } else if (std::max({rgb[0], rgb[1], rgb[2]}) < 1.0f / 255.0f) {
+            std::fill_n(rgb, 3, 1.0f / 255.0f);
+        }
+    }
+    return heatmap;
+}
+
+void write_heatmap(const FloatImage& new_image, const FloatImage& reference,
+                   const std::filesystem::path& path, const HeatmapOptions& options) {
+    FloatImage heatmap;
+    try {
+        heatmap = make_heatmap(new_image, reference, options);
+    } catch (const Error& e) {
+        throw Error(FileLoc{path.string()}, e.message());
+    }
+    write_float_image(heatmap, path);
+}
+
+} // namespace brougham

@@ -1,0 +1,25 @@
+#pragma once
+// Private to brougham_core: the per-format writers behind image_io.hpp's dispatch. Each one
+// writes through AtomicFile and throws Error("<path>: <reason>").
+
+#include <filesystem>
+
+#include "brougham/image_io.hpp"
+
+namespace brougham::formats {
+
+// PNG bytes (stb_image_write) of 8-bit interleaved pixels with 1–4 channels.
+std::vector<std::byte> encode_png(const std::uint8_t* pixels, int width, int height, int channels);
+
+// OpenEXR with colour, coverage, depth, AOVs and attributes (image_io.hpp).
+WriteSummary write_exr(const Image& image, const std::filesystem::path& path);
+
+// Three-channel RGB through OpenImageIO: linear float, or 8-bit sRGB after exposure.
+enum class RgbStorage { linear_float, srgb_uint8 };
+WriteSummary write_oiio_rgb(const Image& image, const std::filesystem::path& path,
+                            RgbStorage storage);
+
+// A FloatImage as it is, through OpenImageIO (float if the format can hold it, else 8-bit).
+void write_oiio_float_image(const FloatImage& image, const std::filesystem::path& path);
+
+} // namespace brougham::formats

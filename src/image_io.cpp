@@ -1,0 +1,90 @@
+// Which writer handles which extension (the table is in image_io.hpp).
+#include "brougham/image_io.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "brougham/atomic_file.hpp"
+#include "brougham/diagnostics.hpp"
+#include "image_file_formats.hpp"
+
+namespace brougham {
+
+namespace {
+
+enum class Format { png, exr, oiio_float, oiio_srgb8, unknown };
+
+std::string lower_extension(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+Format format_of(const std::filesystem::path& path) {
+    const std::string ext = lower_extension(path);
+    if (ext == ".png") return Format::png;
+    if (ext == ".exr") return Format::exr;
+    if (ext == ".tif" || ext == ".tiff" || ext == ".hdr") return Format::oiio_float;
+    if (ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tga" || ext == ".ppm")
+        return Format::oiio_srgb8;
+    return Format::unknown;
+}
+
+} // namespace
+
+bool is_writable_image_path(const std::filesystem::path& path) {
+    return format_of(path) != Format::unknown;
+}
+
+WriteSummary write_image(const Image& image, const std::filesystem::path& path) {
+    switch (format_of(path)) {
+    case Format::png:
+        if (image.color.size() != image.pixel_count())
+            throw Error(FileLoc{path.string()},
+                        "image buffers do not match its size (internal error)");
+        return write_png_rgb8(image.color, image.width, image.height, path, PixelEncoding::srgb,
+                              image.exposure);
+    case Format::exr:
+        return formats::write_exr(image, path);
+    case Format::oiio_float:
+        return formats::write_oiio_rgb(image, path, formats::RgbStorage::linear_float);
+    case Format::oiio_srgb8:
+        return formats::write_oiio_rgb(image, path, formats::RgbStorage::srgb_uint8);
+    case Format::unknown:
+        break;
+    }
+    const std::string ext = path.extension().string();
+    throw Error(FileLoc{path.string()},
+                (ext.empty() ? std::string("no extension") : "unknown extension '" + ext + "'") +
+                    ": brougham writes .png, .exr, .tif, .tiff, .hdr, .jpg, .jpeg, .bmp, .tga, "
+                    ".ppm");
+}
+
+int FloatImage::find_channel(const std::string& name) const {
+    const auto it = std::find(channels.begin(), channels.end(), name);
+    return it == channels.end() ? -1 : int(it - channels.begin());
+}
+
+void write_float_image(const FloatImage& image, const std::filesystem::path& path) {
+    if (lower_extension(path) != ".png") {
+        formats::write_oiio_float_image(image, path);
+        return;
+    }
+    const std::size_t nch = image.channel_count();
+    if (image.width <= 0 || image.height <= 0 || nch < 1 || nch > 4 ||
+        image.values.size() != image.pixel_count() * nch)
+        throw Error(FileLoc{path.string()},
+                    "a PNG holds 1 to 4 channels of a non-empty image (internal error)");
+    std::vector<std::uint8_t> bytes(image.values.size());
+    std::transform(image.values.begin(), image.values.end(), bytes.begin(), quantize_unorm8);
+    std::vector<std::byte> png;
+    try {
+        png = formats::encode_png(bytes.data(), image.width, image.height, int(nch));
+    } catch (const Error& e) {
+        throw Error(FileLoc{path.string()}, e.message());
+    }
+    write_file_atomically(path, png);
+}
+
+} // namespace brougham

@@ -1,0 +1,83 @@
+// PNG output through stb_image_write: encoded into memory, then written atomically.
+#include <cstring>
+#include <string>
+
+#include <stb_image_write.h>
+
+#include "brougham/atomic_file.hpp"
+#include "brougham/diagnostics.hpp"
+#include "brougham/image_io.hpp"
+#include "image_file_formats.hpp"
+
+namespace brougham {
+
+namespace formats {
+
+namespace {
+void append_bytes(void* context, void* data, int size) {
+    auto* out = static_cast<std::vector<std::byte>*>(context);
+    const auto* first = static_cast<const std::byte*>(data);
+    out->insert(out->end(), first, first + size);
+}
+} // namespace
+
+std::vector<std::byte> encode_png(const std::uint8_t* pixels, int width, int height, int channels) {
+    std::vector<std::byte> png;
+    if (stbi_write_png_to_func(append_bytes, &png, width, height, channels, pixels,
+                               width * channels) == 0)
+        throw Error("stb_image_write could not encode the PNG");
+    return png;
+}
+
+} // namespace formats
+
+namespace {
+
+void check_size(std::size_t have, int width, int height, std::size_t per_pixel,
+                const std::filesystem::path& path) {
+    if (width <= 0 || height <= 0)
+        throw Error(FileLoc{path.string()}, "cannot write an empty image (" +
+                                                std::to_string(width) + "x" +
+                                                std::to_string(height) + ")");
+    if (have != std::size_t(width) * std::size_t(height) * per_pixel)
+        throw Error(FileLoc{path.string()}, "pixel buffer does not match " + std::to_string(width) +
+                                                "x" + std::to_string(height) + " (internal error)");
+}
+
+void write_png_bytes(const std::uint8_t* pixels, int width, int height, int channels,
+                     const std::filesystem::path& path) {
+    std::vector<std::byte> png;
+    try {
+        png = formats::encode_png(pixels, width, height, channels);
+    } catch (const Error& e) {
+        throw Error(FileLoc{path.string()}, e.message());
+    }
+    write_file_atomically(path, png);
+}
+
+} // namespace
+
+void write_png_gray8(std::span<const std::uint8_t> values, int width, int height,
+                     const std::filesystem::path& path) {
+    check_size(values.size(), width, height, 1, path);
+    write_png_bytes(values.data(), width, height, 1, path);
+}
+
+void write_png_rgb8(std::span<const std::uint8_t> rgb, int width, int height,
+                    const std::filesystem::path& path) {
+    check_size(rgb.size(), width, height, 3, path);
+    write_png_bytes(rgb.data(), width, height, 3, path);
+}
+
+WriteSummary write_png_rgb8(std::span<const glm::vec3> pixels, int width, int height,
+                            const std::filesystem::path& path, PixelEncoding encoding,
+                            float exposure_stops) {
+    check_size(pixels.size(), width, height, 1, path);
+    std::vector<std::uint8_t> rgb(pixels.size() * 3);
+    WriteSummary summary;
+    summary.nan_components = encode_pixels(pixels, exposure_stops, encoding, rgb);
+    write_png_bytes(rgb.data(), width, height, 3, path);
+    return summary;
+}
+
+} // namespace brougham

@@ -1,0 +1,109 @@
+#include "brougham/srgb.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <stdexcept>
+
+namespace brougham {
+
+double srgb_from_linear_exact(double linear) {
+    if (linear <= 0.0031308) return 12.92 * linear;
+    return 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+}
+
+double linear_from_srgb_exact(double encoded) {
+    if (encoded <= 0.04045) return encoded / 12.92;
+    return std::pow((encoded + 0.055) / 1.055, 2.4);
+}
+
+namespace {
+
+// The definition the table must reproduce: round half up of 255 · srgb(x), x in [0, 1].
+int reference_code(float linear) {
+    return int(std::floor(255.0 * srgb_from_linear_exact(double(linear)) + 0.5));
+}
+
+// thresholds[k - 1] is the smallest float x in [0, 1] whose code is at least k (k = 1..255),
+// so the code of x is the number of thresholds ≤ x. Floats in [0, 1] are ordered like their
+// bit patterns, which makes "smallest float such that" a bisection over integers.
+using Thresholds = std::array<float, 255>;
+
+Thresholds build_thresholds() {
+    Thresholds thresholds{};
+    const std::uint32_t one_bits = std::bit_cast<std::uint32_t>(1.0f);
+    for (int code = 1; code <= 255; ++code) {
+        std::uint32_t lo = 0, hi = one_bits; // reference_code(lo) < code <= reference_code(hi)
+        while (hi - lo > 1) {
+            const std::uint32_t mid = lo + (hi - lo) / 2;
+            if (reference_code(std::bit_cast<float>(mid)) >= code)
+                hi = mid;
+            else
+                lo = mid;
+        }
+        thresholds[std::size_t(code - 1)] = std::bit_cast<float>(hi);
+    }
+    return thresholds;
+}
+
+const Thresholds& encode_thresholds() {
+    static const Thresholds thresholds = build_thresholds();
+    return thresholds;
+}
+
+using DecodeTable = std::array<float, 256>;
+
+const DecodeTable& decode_table() {
+    static const DecodeTable table = [] {
+        DecodeTable t{};
+        for (int code = 0; code < 256; ++code)
+            t[std::size_t(code)] = float(linear_from_srgb_exact(code / 255.0));
+        return t;
+    }();
+    return table;
+}
+
+std::uint8_t encode_with(const Thresholds& thresholds, float linear) {
+    if (!(linear > 0.0f)) return 0; // also NaN
+    if (linear >= 1.0f) return 255;
+    const auto it = std::upper_bound(thresholds.begin(), thresholds.end(), linear);
+    return std::uint8_t(it - thresholds.begin());
+}
+
+} // namespace
+
+std::uint8_t encode_srgb(float linear) {
+    return encode_with(encode_thresholds(), linear);
+}
+
+float decode_srgb(std::uint8_t code) {
+    return decode_table()[code];
+}
+
+std::uint8_t quantize_unorm8(float value) {
+    if (!(value > 0.0f)) return 0;
+    if (value >= 1.0f) return 255;
+    return std::uint8_t(std::floor(double(value) * 255.0 + 0.5));
+}
+
+std::size_t encode_pixels(std::span<const glm::vec3> pixels, float exposure_stops,
+                          PixelEncoding encoding, std::span<std::uint8_t> out) {
+    if (out.size() != pixels.size() * 3)
+        throw std::invalid_argument("encode_pixels: output must hold 3 bytes per pixel");
+    const Thresholds& thresholds = encode_thresholds();
+    const float scale = std::exp2(exposure_stops);
+    std::size_t nan_count = 0;
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+        for (int c = 0; c < 3; ++c) {
+            const float value = pixels[i][c] * scale;
+            if (std::isnan(value)) ++nan_count;
+            out[3 * i + std::size_t(c)] = encoding == PixelEncoding::srgb
+                                              ? encode_with(thresholds, value)
+                                              : quantize_unorm8(value);
+        }
+    }
+    return nan_count;
+}
+
+} // namespace brougham
