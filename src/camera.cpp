@@ -35,9 +35,13 @@ Quaternion quaternion_from_rotation(const glm::mat3& m) {
 } // namespace
 
 Camera Camera::look_at(glm::vec3 eye, glm::vec3 target, glm::vec3 up) {
+    const auto finite = [](glm::vec3 v) {
+        return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    };
+    if (!finite(eye) || !finite(target) || !finite(up))
+        throw std::invalid_argument("camera position, look_at and up must be finite");
     const glm::vec3 view = target - eye;
-    if (glm::length(view) == 0.0f)
-        throw std::invalid_argument("camera position equals look_at");
+    if (glm::length(view) == 0.0f) throw std::invalid_argument("camera position equals look_at");
     const glm::vec3 back = -glm::normalize(view); // camera +Z points away from the target
     const glm::vec3 side = glm::cross(up, back);
     if (!(glm::length(side) > 1e-6f * glm::length(up)))

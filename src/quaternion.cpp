@@ -1,5 +1,6 @@
 #include "brougham/quaternion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -8,11 +9,14 @@
 namespace brougham {
 
 Quaternion Quaternion::from_axis_angle(glm::vec3 axis, float radians) {
-    const float length = glm::length(axis);
-    if (!std::isfinite(length) || length == 0.0f)
-        throw std::invalid_argument("rotation axis must be finite and non-zero");
+    if (!std::isfinite(axis.x) || !std::isfinite(axis.y) || !std::isfinite(axis.z))
+        throw std::invalid_argument("rotation axis must be finite");
+    // Divide by the largest component first: |axis|² of a finite, non-zero axis can under- or
+    // overflow a float (1e-30 or 1e30), and the contract accepts any non-zero length.
+    const float largest = std::max({std::fabs(axis.x), std::fabs(axis.y), std::fabs(axis.z)});
+    if (largest == 0.0f) throw std::invalid_argument("rotation axis must be non-zero");
     if (!std::isfinite(radians)) throw std::invalid_argument("rotation angle must be finite");
-    const glm::vec3 unit = axis / length;
+    const glm::vec3 unit = glm::normalize(axis / largest);
     const float half = 0.5f * radians;
     const float s = std::sin(half);
     return {std::cos(half), unit.x * s, unit.y * s, unit.z * s};
@@ -74,7 +78,9 @@ glm::mat3 Quaternion::to_mat3() const {
     return m;
 }
 
-glm::mat4 Quaternion::to_mat4() const { return glm::mat4(to_mat3()); }
+glm::mat4 Quaternion::to_mat4() const {
+    return glm::mat4(to_mat3());
+}
 
 float Quaternion::angle() const {
     const Quaternion u = normalized();
