@@ -1,0 +1,43 @@
+#pragma once
+// Meshes loaded once however many objects use them, and their normal variants.
+//
+// The caller owns the cache (no global state) and keeps it alive while the meshes are drawn;
+// the meshes themselves are shared, immutable and outlive the cache if a caller holds them.
+// Files are keyed by std::filesystem::weakly_canonical path, so "a/../m.obj" and "m.obj" are
+// one file. A file that fails to load throws each time it is asked for (nothing is cached).
+// Not thread-safe: one thread loads the scene.
+
+#include <cstddef>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <utility>
+
+#include "brougham/diagnostics.hpp"
+#include "brougham/mesh.hpp"
+#include "brougham/scene.hpp"
+
+namespace brougham {
+
+class MeshCache {
+public:
+    // The mesh as the file has it (load_obj), loaded on first use. Warnings go to `diagnostics`
+    // once, when the file is loaded.
+    std::shared_ptr<const Mesh> load(const std::filesystem::path& file, Diagnostics& diagnostics);
+
+    // The mesh with normals as `mode` says (with_normals), computed once per (file, mode).
+    // Where the mode means the file's normals, this is the same object as load(file).
+    std::shared_ptr<const Mesh> load(const std::filesystem::path& file, NormalsMode mode,
+                                     Diagnostics& diagnostics);
+
+    std::size_t files_loaded() const { return meshes_.size(); } // distinct files parsed
+    void clear();
+
+private:
+    static std::filesystem::path key_of(const std::filesystem::path& file);
+
+    std::map<std::filesystem::path, std::shared_ptr<const Mesh>> meshes_;
+    std::map<std::pair<std::filesystem::path, NormalsMode>, std::shared_ptr<const Mesh>> variants_;
+};
+
+} // namespace brougham

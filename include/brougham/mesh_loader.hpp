@@ -1,0 +1,43 @@
+#pragma once
+// Wavefront OBJ (+ MTL) loading into a Mesh, through tinyobjloader, validated afterwards.
+//
+// tinyobjloader is lenient: it lets out-of-range and relative indices through, reads `nan`/`inf`
+// text as 0 without a word and reports no line numbers. So the loader checks what it got:
+//
+// - Polygons are triangulated by tinyobjloader (quads split along the shorter diagonal, larger
+//   n-gons by its ear clipping). Faces are numbered 1-based within their shape ("o"/"g"),
+//   counted after that triangulation.
+// - Every position, normal and texture-coordinate index is checked; one out of range (also a
+//   relative one resolving before the first element) throws brougham::Error:
+//   `file: face 12 (shape "name"): position index 57 out of range (file has 40 positions)`.
+//   (A relative normal or uv index resolving to exactly one before the first element cannot be
+//   told apart from "no normal"/"no uv" in tinyobjloader's output and is taken as absent.)
+// - Non-finite values (a number too large for a float) in a used vertex or a material throw.
+// - Lines (`l`) and points (`p`) are skipped with one warning giving their counts; faces with
+//   fewer than 3 vertices are skipped with one warning giving theirs.
+// - tinyobjloader's own warnings (a missing MTL, an unknown `usemtl`, …) go to `diagnostics`,
+//   each distinct message once, naming the OBJ file.
+//
+// The result has unique (position, normal, uv, colour) vertices (see mesh.hpp):
+// - normals only when every face corner has one (otherwise none, with a warning when some
+//   corners had one: `normals = "auto"` then computes flat normals);
+// - uvs when any corner has one (corners without get (0, 0), with a warning);
+// - colours only when every `v` line carries `r g b` (the `v x y z r g b` extension);
+// - materials from every MTL the file names, texture paths resolved relative to that MTL's
+//   folder; material ranges cover all triangles, material -1 where a face names none.
+// Loading is O(corners) time and memory; the file's vertices are de-indexed through an open
+// hash table on the (position, normal, uv) index triple, numbered in first-use order.
+
+#include <filesystem>
+
+#include "brougham/diagnostics.hpp"
+#include "brougham/mesh.hpp"
+
+namespace brougham {
+
+// Loads `file`. Throws brougham::Error naming the file when it cannot be opened or parsed, or
+// fails validation; tolerable defects are reported to `diagnostics` (which throws instead under
+// --strict). An OBJ without faces loads as an empty mesh, with a warning.
+Mesh load_obj(const std::filesystem::path& file, Diagnostics& diagnostics);
+
+} // namespace brougham

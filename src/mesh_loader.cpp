@@ -1,0 +1,400 @@
+#include "brougham/mesh_loader.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include <tiny_obj_loader.h>
+
+namespace brougham {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Reads MTL files exactly as tinyobjloader's own reader does (relative to the OBJ's folder),
+// and remembers which file each material came from so that its texture paths resolve
+// relative to that MTL.
+class RecordingMaterialReader final : public tinyobj::MaterialFileReader {
+public:
+    struct Source {
+        std::size_t first = 0, end = 0; // materials [first, end) came from `file`
+        fs::path file;
+    };
+
+    explicit RecordingMaterialReader(const fs::path& obj_folder)
+        : MaterialFileReader(obj_folder.string() + '/')
+        , obj_folder_(obj_folder) {}
+
+    bool operator()(const std::string& mtl_name, std::vector<tinyobj::material_t>* materials,
+                    std::map<std::string, int>* names, std::string* warn,
+                    std::string* err) override {
+        const std::size_t before = materials->size();
+        const bool found = MaterialFileReader::operator()(mtl_name, materials, names, warn, err);
+        if (found) sources.push_back({before, materials->size(), obj_folder_ / mtl_name});
+        return found;
+    }
+
+    std::vector<Source> sources;
+
+private:
+    fs::path obj_folder_;
+};
+
+// tinyobjloader's warning text, sorted: the kinds brougham handles itself are counted, the
+// others kept once each, in order of first appearance.
+struct TinyobjWarnings {
+    std::size_t degenerate_faces = 0; // faces with fewer than 3 vertices (dropped)
+    std::size_t dropped_polygons = 0; // polygons dropped for an out-of-range position index
+    std::vector<std::string> others;
+};
+
+TinyobjWarnings sort_warnings(const std::string& text) {
+    TinyobjWarnings sorted;
+    std::size_t begin = 0;
+    while (begin < text.size()) {
+        std::size_t end = text.find('\n', begin);
+        if (end == std::string::npos) end = text.size();
+        std::string line = text.substr(begin, end - begin);
+        begin = end + 1;
+        // Trim blanks, and the stray '.' tinyobjloader puts after "Degenerated face found\n".
+        const auto first = line.find_first_not_of(" \t\r.");
+        if (first == std::string::npos) continue;
+        line = line.substr(first, line.find_last_not_of(" \t\r") + 1 - first);
+        if (line.find("Degenerated face found") != std::string::npos) {
+            ++sorted.degenerate_faces;
+        } else if (line.find("Face with invalid vertex index found") != std::string::npos) {
+            ++sorted.dropped_polygons;
+        } else if (line.find("indices out of bounds") != std::string::npos) {
+            // Reported precisely, per face, by the validation below.
+        } else {
+            bool seen = false;
+            for (const std::string& other : sorted.others) seen = seen || other == line;
+            if (!seen) sorted.others.push_back(std::move(line));
+        }
+    }
+    return sorted;
+}
+
+// tinyobjloader's parse errors sometimes carry "line N"; keep it in the location.
+int line_in_message(const std::string& message) {
+    const auto at = message.find("line ");
+    if (at == std::string::npos) return 0;
+    int line = 0;
+    for (std::size_t i = at + 5; i < message.size() && message[i] >= '0' && message[i] <= '9'; ++i)
+        line = line * 10 + (message[i] - '0');
+    return line;
+}
+
+std::string one_line(std::string text) {
+    for (char& c : text)
+        if (c == '\n' || c == '\r') c = ' ';
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return text;
+}
+
+// Open addressing (linear probing) from an OBJ corner's index triple to a vertex number.
+// Vertices are numbered in order of first use, so the result does not depend on the hash.
+class CornerWelder {
+public:
+    struct Key {
+        int position, normal, uv; // 0-based, -1 when absent
+        bool operator==(const Key&) const = default;
+    };
+
+    explicit CornerWelder(std::size_t expected_vertices) {
+        std::size_t capacity = 16;
+        while (capacity < 2 * expected_vertices) capacity *= 2;
+        slots_.assign(capacity, empty_slot);
+        keys_.reserve(expected_vertices);
+    }
+
+    // The vertex number of `key`, a new one if the triple was not seen before.
+    std::uint32_t weld(const Key& key) {
+        if (2 * (keys_.size() + 1) > slots_.size()) grow();
+        std::size_t slot = hash(key) & (slots_.size() - 1);
+        while (slots_[slot] != empty_slot) {
+            if (keys_[slots_[slot]] == key) return slots_[slot];
+            slot = (slot + 1) & (slots_.size() - 1);
+        }
+        const auto vertex = static_cast<std::uint32_t>(keys_.size());
+        slots_[slot] = vertex;
+        keys_.push_back(key);
+        return vertex;
+    }
+
+    const std::vector<Key>& keys() const { return keys_; }
+
+private:
+    static constexpr std::uint32_t empty_slot = std::numeric_limits<std::uint32_t>::max();
+
+    static std::size_t hash(const Key& key) {
+        std::uint64_t h = static_cast<std::uint32_t>(key.position);
+        h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(key.normal);
+        h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(key.uv);
+        h ^= h >> 29;
+        h *= 0xBF58476D1CE4E5B9ull;
+        return static_cast<std::size_t>(h ^ (h >> 32));
+    }
+
+    void grow() {
+        slots_.assign(slots_.size() * 2, empty_slot);
+        for (std::uint32_t v = 0; v < keys_.size(); ++v) {
+            std::size_t slot = hash(keys_[v]) & (slots_.size() - 1);
+            while (slots_[slot] != empty_slot) slot = (slot + 1) & (slots_.size() - 1);
+            slots_[slot] = v;
+        }
+    }
+
+    std::vector<std::uint32_t> slots_;
+    std::vector<Key> keys_;
+};
+
+struct ObjData {
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::vector<RecordingMaterialReader::Source> material_sources;
+    TinyobjWarnings warnings;
+};
+
+// Parse: tinyobjloader's LoadObj on a stream we opened ourselves (the same parser as
+// ObjReader::ParseFromFile), with a material reader that records where materials came from.
+ObjData parse_obj(const fs::path& file) {
+    const FileLoc where{file.string()};
+    std::error_code ec;
+    if (fs::is_directory(file, ec)) throw Error(where, "cannot open OBJ: it is a directory");
+    std::ifstream stream(file, std::ios::binary);
+    if (!stream) {
+        const bool exists = fs::exists(file, ec);
+        throw Error(where, exists ? "cannot open OBJ: permission denied or unreadable"
+                                  : "cannot open OBJ: no such file");
+    }
+    fs::path folder = file.parent_path();
+    if (folder.empty()) folder = ".";
+    RecordingMaterialReader material_reader(folder);
+
+    ObjData data;
+    std::string warn, err;
+    const bool ok = tinyobj::LoadObj(&data.attrib, &data.shapes, &data.materials, &warn, &err,
+                                     &stream, &material_reader, /*triangulate=*/true,
+                                     /*default_vcols_fallback=*/false);
+    if (!ok)
+        throw Error(FileLoc{file.string(), line_in_message(err)},
+                    "cannot parse OBJ: " + one_line(err));
+    data.warnings = sort_warnings(warn + err); // err after success holds MTL complaints
+    data.material_sources = std::move(material_reader.sources);
+    if (data.warnings.dropped_polygons > 0)
+        throw Error(where, std::to_string(data.warnings.dropped_polygons) +
+                               " polygon(s) with a position index out of range (file has " +
+                               std::to_string(data.attrib.vertices.size() / 3) + " positions)");
+    return data;
+}
+
+std::string plural(std::size_t n, const char* word) {
+    return std::to_string(n) + ' ' + word + (n == 1 ? "" : "s");
+}
+
+// Validate: every index of every face corner inside its array. Throws at the first bad one.
+void check_index(int index, std::size_t count, bool optional, const char* what,
+                 const fs::path& file, std::size_t face, const std::string& shape) {
+    if (index >= 0 && static_cast<std::size_t>(index) < count) return;
+    if (optional && index == -1) return;
+    std::string message = "face " + std::to_string(face);
+    if (!shape.empty()) message += " (shape \"" + shape + "\")";
+    message += ": ";
+    if (index < 0)
+        message += std::string("relative ") + what + " index points before the first one";
+    else
+        message += std::string(what) + " index " + std::to_string(index + 1) + " out of range";
+    message += " (file has " + plural(count, what) + ")";
+    throw Error(FileLoc{file.string()}, message);
+}
+
+bool finite(const float* v, int n) {
+    for (int i = 0; i < n; ++i)
+        if (!std::isfinite(v[i])) return false;
+    return true;
+}
+
+[[noreturn]] void throw_not_finite(const fs::path& file, const char* what, std::size_t index) {
+    throw Error(FileLoc{file.string()}, std::string(what) + ' ' + std::to_string(index + 1) +
+                                            " is not finite (a number too large for a float?)");
+}
+
+glm::vec3 finite_vec3(const float v[3], const fs::path& mtl, const std::string& material,
+                      const char* key) {
+    if (!finite(v, 3))
+        throw Error(FileLoc{mtl.string()},
+                    "material \"" + material + "\": " + key + " is not finite");
+    return {v[0], v[1], v[2]};
+}
+
+// Materials: the MTL values brougham uses, texture paths relative to the defining MTL.
+std::vector<MeshMaterial> convert_materials(const ObjData& data, const fs::path& obj_file) {
+    std::vector<MeshMaterial> materials;
+    materials.reserve(data.materials.size());
+    for (std::size_t i = 0; i < data.materials.size(); ++i) {
+        const tinyobj::material_t& m = data.materials[i];
+        fs::path mtl = obj_file;
+        for (const auto& source : data.material_sources)
+            if (i >= source.first && i < source.end) mtl = source.file;
+        const fs::path folder = mtl.parent_path();
+        MeshMaterial out;
+        out.name = m.name;
+        out.diffuse = finite_vec3(m.diffuse, mtl, m.name, "Kd");
+        out.specular = finite_vec3(m.specular, mtl, m.name, "Ks");
+        out.ambient = finite_vec3(m.ambient, mtl, m.name, "Ka");
+        if (!std::isfinite(m.shininess) || !std::isfinite(m.dissolve))
+            throw Error(FileLoc{mtl.string()},
+                        "material \"" + m.name + "\": Ns or d is not finite");
+        out.shininess = m.shininess;
+        out.dissolve = m.dissolve;
+        if (!m.diffuse_texname.empty()) out.diffuse_texture = folder / m.diffuse_texname;
+        if (!m.alpha_texname.empty()) out.alpha_texture = folder / m.alpha_texname;
+        materials.push_back(std::move(out));
+    }
+    return materials;
+}
+
+} // namespace
+
+Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
+    ObjData data = parse_obj(file);
+    const tinyobj::attrib_t& attrib = data.attrib;
+    const FileLoc where{file.string()};
+    const std::size_t position_count = attrib.vertices.size() / 3;
+    const std::size_t normal_count = attrib.normals.size() / 3;
+    const std::size_t uv_count = attrib.texcoords.size() / 2;
+
+    // Validate every corner; count corners, lines, points and which attributes corners have.
+    std::size_t corner_count = 0, with_normal = 0, with_uv = 0, lines = 0, points = 0;
+    for (const tinyobj::shape_t& shape : data.shapes) {
+        const auto& indices = shape.mesh.indices;
+        lines += shape.lines.num_line_vertices.size();
+        points += shape.points.indices.size();
+        std::size_t corner = 0;
+        for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
+            const std::size_t n = shape.mesh.num_face_vertices[f];
+            if (corner + n > indices.size()) break; // (tinyobjloader keeps these consistent)
+            for (std::size_t k = corner; k < corner + n; ++k) {
+                const tinyobj::index_t& c = indices[k];
+                check_index(c.vertex_index, position_count, false, "position", file, f + 1,
+                            shape.name);
+                check_index(c.normal_index, normal_count, true, "normal", file, f + 1, shape.name);
+                check_index(c.texcoord_index, uv_count, true, "texture coordinate", file, f + 1,
+                            shape.name);
+                with_normal += c.normal_index >= 0;
+                with_uv += c.texcoord_index >= 0;
+            }
+            corner += n;
+            if (n >= 3) corner_count += 3 * (n - 2);
+        }
+    }
+    if (corner_count / 3 > std::numeric_limits<std::uint32_t>::max() / 3)
+        throw Error(where, "too many triangles for 32-bit indices");
+
+    // Report what is skipped or partial, each once.
+    for (const std::string& message : data.warnings.others) diagnostics.warn(where, message);
+    if (lines + points > 0)
+        diagnostics.warn(where, "skipped " + plural(lines, "line") + " and " +
+                                    plural(points, "point") + " (only faces are drawn)");
+    if (data.warnings.degenerate_faces > 0)
+        diagnostics.warn(where, "skipped " + plural(data.warnings.degenerate_faces, "face") +
+                                    " with fewer than 3 vertices");
+    const bool use_normals = corner_count > 0 && with_normal == corner_count;
+    if (with_normal > 0 && !use_normals)
+        diagnostics.warn(where, std::to_string(corner_count - with_normal) + " of " +
+                                    std::to_string(corner_count) +
+                                    " face corners have no normal: the file's normals are "
+                                    "ignored");
+    const bool use_uvs = with_uv > 0;
+    if (use_uvs && with_uv != corner_count)
+        diagnostics.warn(where, std::to_string(corner_count - with_uv) + " of " +
+                                    std::to_string(corner_count) +
+                                    " face corners have no texture coordinate: they get (0, 0)");
+    const bool use_colors = position_count > 0 && attrib.colors.size() == attrib.vertices.size();
+
+    // De-index: one vertex per distinct (position, normal, uv) triple, triangles in file order.
+    Mesh mesh;
+    mesh.path = file;
+    mesh.indices.reserve(corner_count);
+    std::vector<int> triangle_materials;
+    triangle_materials.reserve(corner_count / 3);
+    CornerWelder welder(position_count);
+    for (const tinyobj::shape_t& shape : data.shapes) {
+        const auto& indices = shape.mesh.indices;
+        std::size_t corner = 0;
+        for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
+            const std::size_t n = shape.mesh.num_face_vertices[f];
+            if (corner + n > indices.size()) break;
+            int material = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
+            if (material < 0 || static_cast<std::size_t>(material) >= data.materials.size())
+                material = -1;
+            auto weld = [&](const tinyobj::index_t& c) {
+                return welder.weld({c.vertex_index, use_normals ? c.normal_index : -1,
+                                    use_uvs ? c.texcoord_index : -1});
+            };
+            // (tinyobjloader has triangulated already; a fan covers anything left over.)
+            for (std::size_t k = 1; k + 1 < n; ++k) {
+                mesh.indices.push_back(weld(indices[corner]));
+                mesh.indices.push_back(weld(indices[corner + k]));
+                mesh.indices.push_back(weld(indices[corner + k + 1]));
+                triangle_materials.push_back(material);
+            }
+            corner += n;
+        }
+    }
+
+    // Gather the vertices' attributes, rejecting non-finite values.
+    const auto& keys = welder.keys();
+    mesh.positions.reserve(keys.size());
+    mesh.position_ids.reserve(keys.size());
+    if (use_normals) mesh.normals.reserve(keys.size());
+    if (use_uvs) mesh.uvs.reserve(keys.size());
+    if (use_colors) mesh.colors.reserve(keys.size());
+    for (const CornerWelder::Key& key : keys) {
+        const float* p = &attrib.vertices[3 * static_cast<std::size_t>(key.position)];
+        if (!finite(p, 3)) throw_not_finite(file, "position", key.position);
+        mesh.positions.emplace_back(p[0], p[1], p[2]);
+        mesh.position_ids.push_back(static_cast<std::uint32_t>(key.position));
+        if (use_normals) {
+            const float* nrm = &attrib.normals[3 * static_cast<std::size_t>(key.normal)];
+            if (!finite(nrm, 3)) throw_not_finite(file, "normal", key.normal);
+            mesh.normals.emplace_back(nrm[0], nrm[1], nrm[2]);
+        }
+        if (use_uvs) {
+            glm::vec2 uv{0.0f, 0.0f};
+            if (key.uv >= 0) {
+                const float* t = &attrib.texcoords[2 * static_cast<std::size_t>(key.uv)];
+                if (!finite(t, 2)) throw_not_finite(file, "texture coordinate", key.uv);
+                uv = {t[0], t[1]};
+            }
+            mesh.uvs.push_back(uv);
+        }
+        if (use_colors) {
+            const float* c = &attrib.colors[3 * static_cast<std::size_t>(key.position)];
+            if (!finite(c, 3)) throw_not_finite(file, "vertex colour", key.position);
+            mesh.colors.emplace_back(c[0], c[1], c[2]);
+        }
+    }
+
+    // Materials and ranges: consecutive triangles with the same material merge.
+    mesh.materials = convert_materials(data, file);
+    for (std::size_t t = 0; t < triangle_materials.size(); ++t) {
+        if (mesh.material_ranges.empty() ||
+            mesh.material_ranges.back().material != triangle_materials[t])
+            mesh.material_ranges.push_back(
+                {static_cast<std::uint32_t>(t), 0, triangle_materials[t]});
+        ++mesh.material_ranges.back().triangle_count;
+    }
+    if (mesh.indices.empty()) diagnostics.warn(where, "has no faces: the mesh is empty");
+    return mesh;
+}
+
+} // namespace brougham
