@@ -1,0 +1,187 @@
+#pragma once
+// The tiled rasterizer: the production path, bit-identical to the reference rasterizer.
+//
+// The stage list of one draw (each stage parallel, each writing its own slots, so the result
+// never depends on timing or on the thread count):
+//   vertex stage     vertex chunks in parallel                             (vertex_stage.hpp)
+//   primitive stage  fixed triangle ranges in parallel, each keeping its own set-up triangles
+//                    in submission order                                   (primitive_stage.hpp)
+//   binning          per range, the ids of its triangles into 64×64-pixel tiles
+//   raster stage     tiles in parallel: one task owns one tile and walks the ranges' bins in
+//                    range order (= submission order); per triangle, 8×8 blocks are rejected
+//                    or accepted whole from the edge functions at the block's corners, and only
+//                    partial blocks test sample by sample
+//   pixel stage      the reference's own shade_pixel                       (pixel_stage.hpp)
+// The same set-up triangles reach each pixel in the same order with the same coverage masks as
+// in the reference rasterizer, and the pixel stage is shared code: hence the same bits.
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "brougham/framebuffer.hpp"
+#include "brougham/mesh.hpp"
+#include "brougham/raster/draw_call.hpp"
+#include "brougham/raster/draw_stats.hpp"
+#include "brougham/raster/pixel_stage.hpp"
+#include "brougham/raster/primitive_stage.hpp"
+#include "brougham/raster/stage_timer.hpp"
+#include "brougham/raster/tile_grid.hpp"
+#include "brougham/raster/vertex_stage.hpp"
+
+namespace brougham::raster {
+
+class TiledRasterizer {
+public:
+    // Triangles per primitive-stage range and vertices per vertex-stage chunk. Fixed sizes (not
+    // derived from the thread count) keep the work split, and so the output, the same anywhere.
+    static constexpr std::size_t triangles_per_range = 4096;
+    static constexpr std::size_t vertices_per_chunk = 4096;
+    static constexpr int block_size = 8; // pixels per side of a coverage block
+
+    // threads ≤ 0: the hardware thread count.
+    explicit TiledRasterizer(int threads = 0)
+        : arena_(threads > 0 ? threads : tbb::this_task_arena::max_concurrency()) {}
+
+    int threads() const { return arena_.max_concurrency(); }
+
+    template <Shader S>
+    void draw(const Mesh& mesh, const S& shader, const DrawSettings& settings, Framebuffer& fb,
+              DrawStats& stats) const {
+        constexpr int N = varying_count<typename S::Varyings>;
+        arena_.execute([&] { draw_in_arena<S, N>(mesh, shader, settings, fb, stats); });
+    }
+
+private:
+    template <int N>
+    struct Range {
+        std::vector<SetupTriangle<N>> triangles;
+        std::vector<std::vector<std::uint32_t>> bins; // per tile: indices into `triangles`
+        DrawStats stats;
+    };
+
+    template <Shader S, int N>
+    void draw_in_arena(const Mesh& mesh, const S& shader, const DrawSettings& settings,
+                       Framebuffer& fb, DrawStats& stats) const {
+        StageTimer timer;
+        const std::size_t vertex_count = mesh.vertex_count();
+        std::vector<ClipVertex<N>> vertices(vertex_count);
+        tbb::parallel_for(
+            std::size_t(0), (vertex_count + vertices_per_chunk - 1) / vertices_per_chunk,
+            [&](std::size_t chunk) {
+                const std::size_t begin = chunk * vertices_per_chunk;
+                const std::size_t end = std::min(vertex_count, begin + vertices_per_chunk);
+                run_vertex_stage(shader, mesh, begin, end, vertices.data());
+            });
+        stats.ms_vertex += timer.lap_ms();
+
+        const Viewport viewport{fb.width(), fb.height()};
+        const TileGrid grid(fb.width(), fb.height());
+        const std::size_t triangle_count = mesh.triangle_count();
+        std::vector<Range<N>> ranges((triangle_count + triangles_per_range - 1) /
+                                     triangles_per_range);
+        tbb::parallel_for(std::size_t(0), ranges.size(), [&](std::size_t r) {
+            Range<N>& range = ranges[r];
+            const std::size_t first = r * triangles_per_range;
+            const std::size_t last = std::min(triangle_count, first + triangles_per_range);
+            run_primitive_stage(
+                vertices.data(), mesh.indices.data(), first, last, viewport, settings, range.stats,
+                [&](const SetupTriangle<N>& tri) { range.triangles.push_back(tri); });
+        });
+        for (const Range<N>& range : ranges) stats += range.stats;
+        stats.ms_clip_setup += timer.lap_ms();
+
+        tbb::parallel_for(std::size_t(0), ranges.size(), [&](std::size_t r) {
+            Range<N>& range = ranges[r];
+            range.bins.resize(grid.tile_count());
+            for (std::uint32_t t = 0; t < range.triangles.size(); ++t)
+                grid.for_each_tile(range.triangles[t].min_x, range.triangles[t].min_y,
+                                   range.triangles[t].max_x, range.triangles[t].max_y,
+                                   [&](int tile) { range.bins[std::size_t(tile)].push_back(t); });
+        });
+        stats.ms_binning += timer.lap_ms();
+
+        const RenderTarget target = RenderTarget::of(fb);
+        std::vector<std::uint64_t> fragments(grid.tile_count(), 0);
+        tbb::parallel_for(0, grid.tile_count(), [&](int tile) {
+            const TileRect rect = grid.rect(tile);
+            for (const Range<N>& range : ranges)
+                for (const std::uint32_t t : range.bins[std::size_t(tile)])
+                    rasterize_in_tile(shader, range.triangles[t], rect, settings, target,
+                                      fragments[std::size_t(tile)]);
+        });
+        for (const std::uint64_t f : fragments) stats.fragments += f;
+        stats.ms_raster += timer.lap_ms();
+    }
+
+    // Where the samples of a block can lie, in sub-pixel units: the box spanned by the sample
+    // pattern over the block's pixels. An edge function is linear, so its extremes over the box
+    // are at the corners.
+    struct SampleBox {
+        std::int64_t x0, y0, x1, y1;
+    };
+
+    static SampleBox sample_box(int bx0, int by0, int bx1, int by1, int samples) {
+        std::int64_t lo_x = subpixel_scale, hi_x = 0, lo_y = subpixel_scale, hi_y = 0;
+        for (const FixedPoint2& s : sample_pattern(samples)) {
+            lo_x = std::min(lo_x, s.x), hi_x = std::max(hi_x, s.x);
+            lo_y = std::min(lo_y, s.y), hi_y = std::max(hi_y, s.y);
+        }
+        return {bx0 * subpixel_scale + lo_x, by0 * subpixel_scale + lo_y,
+                bx1 * subpixel_scale + hi_x, by1 * subpixel_scale + hi_y};
+    }
+
+    enum class BlockCoverage { none, partial, full };
+
+    template <int N>
+    static BlockCoverage classify_block(const SetupTriangle<N>& tri, const SampleBox& box) {
+        bool full = true;
+        for (const EdgeFunction& e : tri.edges) {
+            const int inside = int(e.inside(box.x0, box.y0)) + int(e.inside(box.x1, box.y0)) +
+                               int(e.inside(box.x0, box.y1)) + int(e.inside(box.x1, box.y1));
+            if (inside == 0) return BlockCoverage::none;
+            if (inside != 4) full = false;
+        }
+        return full ? BlockCoverage::full : BlockCoverage::partial;
+    }
+
+    // One triangle inside one tile, block by block.
+    template <Shader S, int N>
+    static void rasterize_in_tile(const S& shader, const SetupTriangle<N>& tri,
+                                  const TileRect& tile, const DrawSettings& settings,
+                                  const RenderTarget& target, std::uint64_t& fragments) {
+        const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
+        const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
+        const std::uint32_t all_samples = (1u << target.samples) - 1;
+        const auto pattern = sample_pattern(target.samples);
+        for (int by = y_lo; by <= y_hi; by += block_size) {
+            const int by1 = std::min(by + block_size - 1, y_hi);
+            for (int bx = x_lo; bx <= x_hi; bx += block_size) {
+                const int bx1 = std::min(bx + block_size - 1, x_hi);
+                const BlockCoverage coverage =
+                    classify_block(tri, sample_box(bx, by, bx1, by1, target.samples));
+                if (coverage == BlockCoverage::none) continue;
+                for (int y = by; y <= by1; ++y)
+                    for (int x = bx; x <= bx1; ++x) {
+                        std::uint32_t mask = all_samples;
+                        if (coverage == BlockCoverage::partial) {
+                            mask = 0;
+                            for (int s = 0; s < target.samples; ++s)
+                                if (tri.covers(std::int64_t(x) * subpixel_scale + pattern[s].x,
+                                               std::int64_t(y) * subpixel_scale + pattern[s].y))
+                                    mask |= 1u << s;
+                        }
+                        if (mask) shade_pixel(shader, tri, x, y, mask, settings, target, fragments);
+                    }
+            }
+        }
+    }
+
+    mutable tbb::task_arena arena_;
+};
+
+} // namespace brougham::raster

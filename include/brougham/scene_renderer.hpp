@@ -1,0 +1,37 @@
+#pragma once
+// Draws a loaded scene into a framebuffer: for each object, its matrices and its shader, then
+// one draw on the chosen rasterizer.
+
+#include "brougham/framebuffer.hpp"
+#include "brougham/raster/draw_stats.hpp"
+#include "brougham/scene.hpp"
+#include "brougham/scene_assets.hpp"
+
+namespace brougham {
+
+enum class RasterizerKind { tiled, reference };
+
+// What the framebuffer's colour holds.
+enum class ShadingOverride {
+    none,   // each object's own material
+    normals // every object shows its world normal as (n + 1) / 2 (the `normals` view)
+};
+
+struct RenderSettings {
+    RasterizerKind rasterizer = RasterizerKind::tiled;
+    int threads = 0; // tiled only; 0 = the hardware thread count
+    ShadingOverride shading = ShadingOverride::none;
+};
+
+// The threads the tiled rasterizer uses when asked for `requested` (≤ 0: all cores).
+int rasterizer_thread_count(int requested);
+
+// The framebuffer size the scene asks for (after any --width/--height override was applied
+// to scene.image).
+Framebuffer make_framebuffer(const Scene& scene);
+
+// Clears `fb` to the scene's background and draws every object. Stats accumulate into `stats`.
+void render_scene(const Scene& scene, const SceneAssets& assets, const RenderSettings& settings,
+                  Framebuffer& fb, raster::DrawStats& stats);
+
+} // namespace brougham

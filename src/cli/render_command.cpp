@@ -1,0 +1,195 @@
+// `brougham render SCENE.toml [-o OUT] ...`: parse, load, draw, resolve, write.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "brougham/debug_views.hpp"
+#include "brougham/image_io.hpp"
+#include "brougham/mesh_cache.hpp"
+#include "brougham/resolve.hpp"
+#include "brougham/scene.hpp"
+#include "brougham/scene_assets.hpp"
+#include "brougham/scene_renderer.hpp"
+#include "cli/command.hpp"
+
+namespace brougham::cli {
+
+namespace {
+
+struct RenderOptions {
+    std::filesystem::path scene;
+    std::filesystem::path output;
+    int width = 0, height = 0; // 0: the scene's
+    int threads = 0;
+    View view = View::shaded;
+    RasterizerKind rasterizer = RasterizerKind::tiled;
+    std::vector<std::string> overrides;
+    bool strict = false;
+    bool stats = false;
+};
+
+void flush_warnings(Diagnostics& diagnostics) {
+    for (const std::string& w : diagnostics.take_warnings()) print_warning(w);
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
+    std::error_code ec;
+    return std::filesystem::exists(a, ec) && std::filesystem::equivalent(a, b, ec);
+}
+
+// Refuses an output that would overwrite one of the render's inputs.
+void check_output_is_not_an_input(const std::filesystem::path& output, const Scene& scene) {
+    if (same_file(output, scene.file))
+        throw Error("-o " + output.string() + ": refusing to overwrite the scene file");
+    for (const SceneObject& object : scene.objects) {
+        if (same_file(output, object.mesh))
+            throw Error("-o " + output.string() + ": refusing to overwrite a mesh the scene uses");
+        if (object.material.texture && same_file(output, *object.material.texture))
+            throw Error("-o " + output.string() +
+                        ": refusing to overwrite a texture the scene uses");
+    }
+}
+
+void print_stats_json(const RenderOptions& options, const Scene& scene, int threads,
+                      const raster::DrawStats& s, std::size_t nan_components,
+                      const std::map<std::string, double>& ms) {
+    std::ostringstream out;
+    out << "{\"rasterizer\": \""
+        << (options.rasterizer == RasterizerKind::tiled ? "tiled" : "reference")
+        << "\", \"threads\": " << threads << ", \"width\": " << scene.image.width
+        << ", \"height\": " << scene.image.height << ", \"samples\": " << scene.image.samples
+        << ", \"objects\": " << scene.objects.size() << ", \"triangles_in\": " << s.triangles_in
+        << ", \"culled\": " << s.culled << ", \"clipped\": " << s.clipped
+        << ", \"rejected\": " << s.rejected << ", \"dropped_degenerate\": " << s.degenerate
+        << ", \"dropped_nonfinite\": " << s.nonfinite << ", \"fragments\": " << s.fragments
+        << ", \"nan_components\": " << nan_components << ", \"ms\": {";
+    const std::map<std::string, double> stages{{"vertex", s.ms_vertex},
+                                               {"clip_setup", s.ms_clip_setup},
+                                               {"binning", s.ms_binning},
+                                               {"raster", s.ms_raster}};
+    bool first = true;
+    for (const auto* table : {&ms, &stages})
+        for (const auto& [name, value] : *table) {
+            out << (first ? "" : ", ") << '"' << name << "\": " << value;
+            first = false;
+        }
+    out << "}}";
+    std::cout << out.str() << std::endl;
+}
+
+int run_render(const RenderOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    std::map<std::string, double> ms;
+    Diagnostics diagnostics(options.strict);
+
+    Scene scene = parse_scene_file(options.scene, diagnostics, options.overrides);
+    flush_warnings(diagnostics);
+    if (options.width) scene.image.width = options.width;
+    if (options.height) scene.image.height = options.height;
+
+    const std::filesystem::path output =
+        options.output.empty() ? std::filesystem::path(options.scene.stem().string() + ".png")
+                               : options.output;
+    if (!is_writable_image_path(output))
+        throw Error(
+            "-o " + output.string() +
+            ": unknown image format (use .png, .exr, .tif, .hdr, .jpg, .bmp, .tga or .ppm)");
+    check_output_is_not_an_input(output, scene);
+
+    MeshCache cache;
+    const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
+    flush_warnings(diagnostics);
+    ms["parse_load"] = ms_since(start);
+
+    RenderSettings settings;
+    settings.rasterizer = options.rasterizer;
+    settings.threads = options.threads;
+    if (options.view == View::normals) settings.shading = ShadingOverride::normals;
+    Framebuffer fb = make_framebuffer(scene);
+    raster::DrawStats stats;
+    auto phase = std::chrono::steady_clock::now();
+    render_scene(scene, assets, settings, fb, stats);
+    ms["draw"] = ms_since(phase);
+
+    phase = std::chrono::steady_clock::now();
+    Image image = resolve_framebuffer(fb, scene.camera);
+    image.exposure = scene.image.exposure;
+    image.scene_path = scene.file.string();
+    ms["resolve"] = ms_since(phase);
+
+    phase = std::chrono::steady_clock::now();
+    WriteSummary written;
+    const bool png = output.extension() == ".png" || output.extension() == ".PNG";
+    switch (options.view) {
+    case View::shaded:
+        written = write_image(image, output);
+        break;
+    case View::overdraw:
+        write_png_gray8(overdraw_view(fb), fb.width(), fb.height(), output);
+        break;
+    case View::depth:
+        written =
+            write_png_rgb8(depth_view(image), fb.width(), fb.height(), output, PixelEncoding::raw);
+        break;
+    case View::normals:
+        if (png)
+            written =
+                write_png_rgb8(image.color, fb.width(), fb.height(), output, PixelEncoding::raw);
+        else
+            written = write_image(image, output);
+        break;
+    }
+    ms["write"] = ms_since(phase);
+    ms["total"] = ms_since(start);
+    if (options.stats) {
+        const int threads = options.rasterizer == RasterizerKind::reference
+                                ? 1
+                                : rasterizer_thread_count(options.threads);
+        print_stats_json(options, scene, threads, stats, written.nan_components, ms);
+    }
+    return 0;
+}
+
+} // namespace
+
+Subcommand add_render_command(CLI::App& app) {
+    auto options = std::make_shared<RenderOptions>();
+    CLI::App* sub =
+        app.add_subcommand("render", "Render a scene to PNG, EXR or another image format");
+    sub->add_option("scene", options->scene, "Scene file (TOML)")->required();
+    sub->add_option("-o,--output", options->output,
+                    "Output image; the format follows the extension (default: <scene-stem>.png)");
+    sub->add_option("--width", options->width, "Override [image] width")
+        ->check(CLI::Range(1, max_image_side));
+    sub->add_option("--height", options->height, "Override [image] height")
+        ->check(CLI::Range(1, max_image_side));
+    sub->add_option("--threads", options->threads, "Rasterizer threads (default: all cores)")
+        ->check(CLI::Range(1, 1024));
+    const std::map<std::string, View> views{{"shaded", View::shaded},
+                                            {"depth", View::depth},
+                                            {"normals", View::normals},
+                                            {"overdraw", View::overdraw}};
+    sub->add_option("--view", options->view, "What to write: shaded, depth, normals, overdraw")
+        ->transform(CLI::CheckedTransformer(views, CLI::ignore_case));
+    const std::map<std::string, RasterizerKind> rasterizers{
+        {"tiled", RasterizerKind::tiled}, {"reference", RasterizerKind::reference}};
+    sub->add_option("--rasterizer", options->rasterizer,
+                    "tiled (default, parallel) or reference (the scalar oracle)")
+        ->transform(CLI::CheckedTransformer(rasterizers, CLI::ignore_case));
+    sub->add_option("--set", options->overrides,
+                    "Override a scene value: key.path=value (TOML value), e.g. camera.fov_y=30");
+    sub->add_flag("--strict", options->strict, "Treat warnings as errors");
+    sub->add_flag("--stats", options->stats, "Print one JSON line of counts and timings");
+    return {sub, [options] { return run_render(*options); }};
+}
+
+} // namespace brougham::cli

@@ -1,0 +1,25 @@
+#include "brougham/scene_assets.hpp"
+
+#include <filesystem>
+
+#include "brougham/mesh_bounds.hpp"
+
+namespace brougham {
+
+SceneAssets load_scene_assets(const Scene& scene, MeshCache& cache, Diagnostics& diagnostics) {
+    SceneAssets assets;
+    assets.objects.reserve(scene.objects.size());
+    for (const SceneObject& object : scene.objects) {
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(object.mesh, ec))
+            throw Error(object.mesh_where,
+                        "object.mesh: cannot open '" + object.mesh.string() + "': no such file");
+        ObjectAssets loaded;
+        loaded.mesh = cache.load(object.mesh, object.normals, diagnostics);
+        if (object.fit) loaded.object_from_mesh = fit_matrix(*loaded.mesh);
+        assets.objects.push_back(std::move(loaded));
+    }
+    return assets;
+}
+
+} // namespace brougham
