@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "brougham/mesh_bounds.hpp"
@@ -64,6 +65,57 @@ TEST(MeshModels, EverySharedObjLoadsOrFailsCleanly) {
         EXPECT_LT(seconds, 10.0);
     }
     std::printf("[ models   ] %zu loaded, %zu failed cleanly\n", loaded, failed);
+}
+
+// The meshes the project ships load without a warning, with what generate_meshes.py promises.
+TEST(MeshModels, ShippedMeshesLoadCleanly) {
+    const fs::path folder = fs::path(BROUGHAM_SOURCE_DIR) / "scenes" / "meshes";
+    struct Expected {
+        const char* file;
+        std::size_t triangles;
+        bool normals, uvs;
+    };
+    const Expected expected[] = {{"uv_sphere.obj", 64 * 30 * 2 + 2 * 64, true, true},
+                                 {"torus.obj", 64 * 24 * 2, true, true},
+                                 {"cube.obj", 12, true, true},
+                                 {"plane.obj", 128, false, true},
+                                 {"spot/cow.obj", 5856, false, true}};
+    for (const Expected& e : expected) {
+        SCOPED_TRACE(e.file);
+        Diagnostics diagnostics;
+        const Mesh mesh = load_obj(folder / e.file, diagnostics);
+        EXPECT_TRUE(diagnostics.warnings().empty());
+        EXPECT_EQ(mesh.triangle_count(), e.triangles);
+        EXPECT_EQ(has_vertex_normals(mesh), e.normals);
+        EXPECT_EQ(mesh.uvs.size(), e.uvs ? mesh.vertex_count() : 0u);
+        // Closed, outward-facing shapes: the signed volume is positive.
+        if (e.normals) {
+            double volume = 0;
+            for (std::size_t c = 0; c < mesh.indices.size(); c += 3)
+                volume += glm::dot(mesh.positions[mesh.indices[c]],
+                                   glm::cross(mesh.positions[mesh.indices[c + 1]],
+                                              mesh.positions[mesh.indices[c + 2]])) /
+                          6.0;
+            EXPECT_GT(volume, 0.0);
+        }
+    }
+    // The sphere's uv seam is one position with two uvs: smooth normals must not crease.
+    Diagnostics diagnostics;
+    const Mesh sphere = load_obj(folder / "uv_sphere.obj", diagnostics);
+    const std::uint32_t positions =
+        *std::max_element(sphere.position_ids.begin(), sphere.position_ids.end()) + 1;
+    EXPECT_EQ(positions, 2u + 31u * 64u);
+    EXPECT_GT(sphere.vertex_count(), positions); // seam and pole vertices are split by uv
+    const Mesh smooth = with_normals(sphere, NormalsMode::smooth);
+    for (std::size_t v = 0; v < smooth.vertex_count(); ++v)
+        EXPECT_GT(glm::dot(smooth.normals[v], glm::normalize(smooth.positions[v])), 0.999f) << v;
+
+    const Mesh cow = load_obj(folder / "spot" / "cow.obj", diagnostics);
+    ASSERT_EQ(cow.materials.size(), 1u);
+    EXPECT_EQ(cow.materials[0].diffuse_texture, folder / "spot" / "cow_texture.png");
+    EXPECT_TRUE(fs::is_regular_file(cow.materials[0].diffuse_texture));
+    EXPECT_EQ(cow.materials[0].diffuse, glm::vec3(1.0f));
+    EXPECT_EQ(cow.materials[0].shininess, 10.0f);
 }
 
 } // namespace
