@@ -61,8 +61,8 @@ TEST(TutorialGetsWrong, RotationMatrixYZSigns) {
         }
 }
 
-// The matrix is right when wx = 0 (rotations about y or z), which is how the error hides; for
-// random rotations |M·Mᵀ − I| reaches about 2.2.
+// The matrix is right when wx = 0 (no x component, e.g. rotations about y or z), which is how
+// the error hides; for random rotations |M·Mᵀ − I| reaches about 2.2.
 TEST(TutorialGetsWrong, RotationMatrixErrorHidesWhenWXIsZero) {
     const Quaternion about_y = Quaternion::from_axis_angle({0, 1, 0}, 0.9f);
     const Quaternion about_z = Quaternion::from_axis_angle({0, 0, 1}, -1.3f);
@@ -89,6 +89,12 @@ TEST(TutorialGetsWrong, RotationMatrixTurnsXTheWrongWay) {
     EXPECT_LE(max_abs_diff(tutorial_matrix(q) * y, glm::vec3(0, 0, -1)), 1e-6f);
     const Quaternion backwards = Quaternion::from_axis_angle({1, 0, 0}, -pi / 2);
     EXPECT_LE(max_abs_diff(tutorial_matrix(q), backwards.to_mat3()), 1e-6f);
+    // About x alone it is still orthogonal (a rotation, the inverse one), so only the direction
+    // gives it away; about other axes with wx ≠ 0 it is no rotation at all (RotationMatrixYZSigns).
+    for (float degrees : {10.0f, 45.0f, 90.0f, 135.0f}) {
+        const Quaternion about_x = Quaternion::from_axis_angle({1, 0, 0}, degrees * pi / 180);
+        EXPECT_LE(orthogonality_error(tutorial_matrix(about_x)), 1e-6) << degrees;
+    }
 }
 
 // "i = j = k = √−1" would make them one number, and then ij = ji. Hamilton's rule is

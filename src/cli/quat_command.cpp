@@ -1,0 +1,249 @@
+// `brougham quat`: a rotation given as axis/angle, quaternion or Euler angles, printed for
+// students: the unit quaternion, its matrix, the rotated basis and the axis/angle back, and
+// (--tutorial) the tutorial's printed matrix beside the correct one.
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
+#include "brougham/diagnostics.hpp"
+#include "brougham/euler.hpp"
+#include "brougham/quaternion.hpp"
+#include "cli/command.hpp"
+
+namespace brougham::cli {
+
+namespace {
+
+struct QuatOptions {
+    std::string axis, angle, quaternion, euler, order = "XYZ";
+    bool json = false;
+    bool tutorial = false;
+};
+
+constexpr float degrees_per_radian = 180.0f / std::numbers::pi_v<float>;
+
+constexpr const char* euler_help = R"(Euler angles (--euler x,y,z --order XYZ):
+  x, y, z are the angles in degrees about the X, Y and Z axes, named by axis.
+  --order gives the sequence they are applied in, each about the fixed world
+  axes (extrinsic): XYZ turns about world X first, then world Y, then world Z,
+  q = qz * qy * qx (the tutorial's total = local * total). That is the same
+  rotation as intrinsic Z, then Y', then X''. Blender's XYZ Euler is this
+  convention; three.js and glm::eulerAngleXYZ read the letters intrinsically.
+  Orders: XYZ XZY YXZ YZX ZXY ZYX.)";
+
+// Parses `count` comma-separated finite numbers; errors name the option.
+std::vector<float> parse_numbers(const std::string& option, const std::string& text,
+                                 std::size_t count, const char* shape) {
+    std::vector<float> values;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t comma = text.find(',', start);
+        std::string field =
+            text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        const std::size_t first = field.find_first_not_of(" \t");
+        const std::size_t last = field.find_last_not_of(" \t");
+        field = first == std::string::npos ? "" : field.substr(first, last - first + 1);
+        double value = 0;
+        const char* end = field.data() + field.size();
+        const auto [ptr, ec] = std::from_chars(field.data(), end, value);
+        if (field.empty() || ec != std::errc() || ptr != end)
+            throw Error(option + ": '" + field + "' is not a number (expected " + shape + ")");
+        if (!std::isfinite(value) || !std::isfinite(static_cast<float>(value)))
+            throw Error(option + ": '" + field + "' is not a finite number");
+        values.push_back(static_cast<float>(value));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    if (values.size() != count)
+        throw Error(option + ": expected " + std::to_string(count) + " comma-separated numbers (" +
+                    shape + "), got " + std::to_string(values.size()));
+    return values;
+}
+
+// The rotation the options describe, as a unit quaternion.
+Quaternion input_rotation(const QuatOptions& o) {
+    if (!o.axis.empty()) {
+        const std::vector<float> a = parse_numbers("--axis", o.axis, 3, "x,y,z");
+        const float degrees = parse_numbers("--angle", o.angle, 1, "degrees")[0];
+        if (a[0] == 0 && a[1] == 0 && a[2] == 0)
+            throw Error("--axis: the zero vector has no direction");
+        return Quaternion::from_axis_angle({a[0], a[1], a[2]}, degrees / degrees_per_radian);
+    }
+    if (!o.quaternion.empty()) {
+        const std::vector<float> v = parse_numbers("--quaternion", o.quaternion, 4, "w,x,y,z");
+        const Quaternion q{v[0], v[1], v[2], v[3]};
+        if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0)
+            throw Error("--quaternion: the zero quaternion is no rotation");
+        const Quaternion unit = q.normalized();
+        if (!std::isfinite(unit.w + unit.x + unit.y + unit.z))
+            throw Error("--quaternion: components too large or too small to normalize");
+        const float length = std::sqrt(q.norm2());
+        if (std::fabs(length - 1) > 1e-3f)
+            print_warning("--quaternion: |q| = " + std::to_string(length) + ", normalized");
+        return unit;
+    }
+    const std::vector<float> e = parse_numbers("--euler", o.euler, 3, "x,y,z in degrees");
+    const std::optional<EulerOrder> order = parse_euler_order(o.order);
+    if (!order) throw Error("--order: '" + o.order + "' is not one of XYZ XZY YXZ YZX ZXY ZYX");
+    return quaternion_from_euler(glm::vec3(e[0], e[1], e[2]) / degrees_per_radian, *order);
+}
+
+// The tutorial prints 2yz + 2wx at row 2, column 3 and 2yz − 2wx at row 3, column 2: the
+// correct entries swapped. Every other entry agrees for a unit quaternion.
+glm::mat3 tutorial_matrix(const glm::mat3& correct) {
+    glm::mat3 m = correct; // m[column][row]
+    std::swap(m[2][1], m[1][2]);
+    return m;
+}
+
+// Frobenius norm of M·Mᵀ − I: 0 exactly for an orthogonal matrix.
+float orthogonality_error(const glm::mat3& m) {
+    float sum = 0;
+    for (int r = 0; r < 3; ++r)
+        for (int s = 0; s < 3; ++s) {
+            float dot = 0; // row r · row s; m[c][r] is row r, column c
+            for (int c = 0; c < 3; ++c) dot += m[c][r] * m[c][s];
+            const float e = dot - (r == s ? 1.0f : 0.0f);
+            sum += e * e;
+        }
+    return std::sqrt(sum);
+}
+
+// Fixed-point text with 6 decimals and no "-0.000000".
+std::string fixed(float v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6f", std::fabs(v) < 5e-7f ? 0.0f : v);
+    return buffer;
+}
+
+// Shortest text that reads back as the same float, for --json.
+std::string exact(float v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.9g", v == 0 ? 0.0f : v);
+    return buffer;
+}
+
+std::string json_row(float a, float b, float c) {
+    return "[" + exact(a) + ", " + exact(b) + ", " + exact(c) + "]";
+}
+
+std::string json_matrix(const glm::mat3& m) {
+    return "[" + json_row(m[0][0], m[1][0], m[2][0]) + ", " + json_row(m[0][1], m[1][1], m[2][1]) +
+           ", " + json_row(m[0][2], m[1][2], m[2][2]) + "]";
+}
+
+// One printed matrix row; `mark` flags entries (by column) with '*'.
+std::string text_row(const glm::mat3& m, int row, const bool mark[3]) {
+    std::string s = "[";
+    for (int c = 0; c < 3; ++c) {
+        char cell[32];
+        std::snprintf(cell, sizeof cell, " %10s%c", fixed(m[c][row]).c_str(), mark[c] ? '*' : ' ');
+        s += cell;
+    }
+    return s + "]";
+}
+
+void print_json(const QuatOptions& o, const Quaternion& q) {
+    const glm::mat3 m = q.to_mat3();
+    const glm::vec3 axis = q.axis();
+    std::cout << "{\"quaternion\": [" << exact(q.w) << ", " << exact(q.x) << ", " << exact(q.y)
+              << ", " << exact(q.z) << "], \"matrix\": " << json_matrix(m)
+              << ", \"axis\": " << json_row(axis.x, axis.y, axis.z)
+              << ", \"angle_deg\": " << exact(q.angle() * degrees_per_radian);
+    if (o.tutorial)
+        std::cout << ", \"tutorial_matrix\": " << json_matrix(tutorial_matrix(m))
+                  << ", \"tutorial_wrong_entries\": [[2, 3], [3, 2]]";
+    std::cout << "}\n";
+}
+
+void print_text(const QuatOptions& o, const Quaternion& q) {
+    const glm::mat3 m = q.to_mat3();
+    const bool none[3] = {false, false, false};
+    std::cout << "unit quaternion (w, x, y, z): (" << fixed(q.w) << ", " << fixed(q.x) << ", "
+              << fixed(q.y) << ", " << fixed(q.z) << ")\n"
+              << "  -q = (" << fixed(-q.w) << ", " << fixed(-q.x) << ", " << fixed(-q.y) << ", "
+              << fixed(-q.z) << ") is the same rotation; w = cos(angle/2)\n\n";
+
+    if (o.tutorial) {
+        const glm::mat3 t = tutorial_matrix(m);
+        const bool row2[3] = {false, false, true}, row3[3] = {false, true, false};
+        std::cout
+            << "correct matrix (p' = M p)                 the tutorial's matrix, as printed\n";
+        for (int r = 0; r < 3; ++r)
+            std::cout << text_row(m, r, none) << "    "
+                      << text_row(t, r,
+                                  r == 1   ? row2
+                                  : r == 2 ? row3
+                                           : none)
+                      << '\n';
+        std::cout << "* wrong in the tutorial: row 2, column 3 must be 2yz - 2wx and row 3,\n"
+                     "  column 2 must be 2yz + 2wx; it prints them with the signs of 2wx swapped.\n"
+                     "  About x alone it turns the wrong way; about any other axis with wx != 0\n"
+                     "  it is not a rotation at all. Here |M*M^T - I| = "
+                  << fixed(orthogonality_error(t)) << " (0 for a rotation).";
+        if (q.w * q.x == 0) std::cout << " wx = 0, so the two agree.";
+        std::cout << "\n\n";
+    } else {
+        std::cout << "rotation matrix (column vectors, p' = M p):\n";
+        for (int r = 0; r < 3; ++r) std::cout << "  " << text_row(m, r, none) << '\n';
+        std::cout << '\n';
+    }
+
+    std::cout << "rotated basis vectors (the matrix's columns):\n";
+    const char* names[3] = {"x", "y", "z"};
+    for (int c = 0; c < 3; ++c)
+        std::cout << "  " << names[c] << " -> (" << fixed(m[c][0]) << ", " << fixed(m[c][1]) << ", "
+                  << fixed(m[c][2]) << ")\n";
+    const glm::vec3 axis = q.axis();
+    std::cout << "\naxis/angle: axis (" << fixed(axis.x) << ", " << fixed(axis.y) << ", "
+              << fixed(axis.z) << "), angle " << fixed(q.angle() * degrees_per_radian)
+              << " degrees\n";
+}
+
+int run_quat(const QuatOptions& o) {
+    const Quaternion q = input_rotation(o);
+    if (o.json)
+        print_json(o, q);
+    else
+        print_text(o, q);
+    return 0;
+}
+
+} // namespace
+
+Subcommand add_quat_command(CLI::App& app) {
+    auto options = std::make_shared<QuatOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "quat", "Print a rotation as unit quaternion, matrix, rotated basis and axis/angle");
+    sub->footer(euler_help);
+    auto* input = sub->add_option_group("input", "exactly one way to give the rotation");
+    CLI::Option* axis =
+        input->add_option("--axis", options->axis, "rotation axis x,y,z (any non-zero length)");
+    input->add_option("--quaternion", options->quaternion,
+                      "quaternion w,x,y,z (normalized; a warning if |q| is not 1)");
+    CLI::Option* euler =
+        input->add_option("--euler", options->euler, "Euler angles x,y,z in degrees (see below)");
+    input->require_option(1);
+    sub->add_option("--angle", options->angle, "rotation angle in degrees, with --axis")
+        ->needs(axis);
+    sub->add_option("--order", options->order, "Euler order, with --euler (default XYZ)")
+        ->needs(euler);
+    axis->needs(sub->get_option("--angle"));
+    sub->add_flag("--json", options->json,
+                  R"(one JSON object: {"quaternion": [w,x,y,z], "matrix": [[row0],[row1],[row2]],)"
+                  R"( "axis": [x,y,z], "angle_deg": a})");
+    sub->add_flag("--tutorial", options->tutorial,
+                  "print the tutorial's matrix beside the correct one, wrong entries marked");
+    return {sub, [options] { return run_quat(*options); }};
+}
+
+} // namespace brougham::cli
