@@ -1,0 +1,168 @@
+// `brougham compare` run as a process: exit codes, messages, --json and --diff.
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include "brougham/image_io.hpp"
+
+using namespace brougham;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+    fs::path path;
+    TempDir() {
+        const auto* info = testing::UnitTest::GetInstance()->current_test_info();
+        path = fs::temp_directory_path() / ("brougham-" + std::string(info->name()) + "-" +
+                                            std::to_string(std::random_device{}()));
+        fs::create_directories(path);
+    }
+    ~TempDir() {
+        std::error_code ignored;
+        fs::remove_all(path, ignored);
+    }
+};
+
+struct ProcessResult {
+    int exit_code = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+ProcessResult run_brougham(const TempDir& dir, const std::string& arguments) {
+    const fs::path out = dir.path / "stdout.txt", err = dir.path / "stderr.txt";
+    const std::string command = std::string("'") + BROUGHAM_EXECUTABLE + "' " + arguments + " >'" +
+                                out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(command.c_str());
+    ProcessResult run;
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.out = slurp(out);
+    run.err = slurp(err);
+    return run;
+}
+
+std::string quoted(const fs::path& p) {
+    return "'" + p.string() + "'";
+}
+
+// A 50×40 float EXR; `offset` is added to every value of the pixels [0, changed).
+fs::path write_exr(const TempDir& dir, const std::string& name, float offset = 0,
+                   std::size_t changed = 0, int width = 50) {
+    FloatImage image;
+    image.width = width;
+    image.height = 40;
+    image.channels = {"R", "G", "B"};
+    for (std::size_t i = 0; i < image.pixel_count(); ++i)
+        for (int c = 0; c < 3; ++c)
+            image.values.push_back(0.1f * float(c) + 0.001f * float(i % 300) +
+                                   (i < changed ? offset : 0));
+    write_float_image(image, dir.path / name);
+    return dir.path / name;
+}
+
+} // namespace
+
+TEST(CompareCommand, ExitCodesFollowTheDecisionTable) {
+    TempDir dir;
+    const fs::path ref = write_exr(dir, "ref.exr");
+    EXPECT_EQ(run_brougham(dir, "compare " + quoted(write_exr(dir, "same.exr")) + " " + quoted(ref))
+                  .exit_code,
+              0);
+    EXPECT_EQ(run_brougham(dir, "compare " + quoted(write_exr(dir, "warn.exr", 0.003f, 2000)) +
+                                    " " + quoted(ref))
+                  .exit_code,
+              1);
+    EXPECT_EQ(run_brougham(dir, "compare " + quoted(write_exr(dir, "fail.exr", 0.5f, 1)) + " " +
+                                    quoted(ref))
+                  .exit_code,
+              2);
+    const ProcessResult mismatch = run_brougham(
+        dir, "compare " + quoted(write_exr(dir, "small.exr", 0, 0, 49)) + " " + quoted(ref));
+    EXPECT_EQ(mismatch.exit_code, 3);
+    EXPECT_NE(mismatch.err.find("sizes differ"), std::string::npos) << mismatch.err;
+    // Loosened thresholds turn the failure into a pass.
+    EXPECT_EQ(run_brougham(dir, "compare " + quoted(dir.path / "fail.exr") + " " + quoted(ref) +
+                                    " --fail 1 --hard-fail 1 --warn 1")
+                  .exit_code,
+              0);
+}
+
+TEST(CompareCommand, FileErrorIsOneLineNamingTheFile) {
+    TempDir dir;
+    const fs::path ref = write_exr(dir, "ref.exr");
+    const fs::path missing = dir.path / "missing.png";
+    const ProcessResult run = run_brougham(dir, "compare " + quoted(missing) + " " + quoted(ref));
+    EXPECT_EQ(run.exit_code, 4);
+    EXPECT_EQ(run.err.rfind("brougham: error: " + missing.string() + ": ", 0), 0u) << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+}
+
+TEST(CompareCommand, TextOutputNamesTheStatistics) {
+    TempDir dir;
+    const ProcessResult run =
+        run_brougham(dir, "compare " + quoted(write_exr(dir, "fail.exr", 0.5f, 1)) + " " +
+                              quoted(write_exr(dir, "ref.exr")));
+    for (const char* field : {"mean error:", "max error:", "at pixel (0, 0) channel",
+                              "PSNR:", "failing pixels: 1", "verdict:        FAILURE (exit 2)"})
+        EXPECT_NE(run.out.find(field), std::string::npos) << field << "\n" << run.out;
+}
+
+TEST(CompareCommand, JsonIsOneObject) {
+    TempDir dir;
+    const ProcessResult run =
+        run_brougham(dir, "compare --json " + quoted(write_exr(dir, "fail.exr", 0.5f, 1)) + " " +
+                              quoted(write_exr(dir, "ref.exr")));
+    EXPECT_EQ(run.exit_code, 2);
+    ASSERT_FALSE(run.out.empty());
+    EXPECT_EQ(run.out.front(), '{');
+    EXPECT_EQ(run.out.substr(run.out.size() - 2), "}\n");
+    EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1);
+    for (const char* field :
+         {"\"verdict\": \"FAILURE\"", "\"exit_code\": 2", "\"max_pixel\": [0, 0]",
+          "\"max_channel\": \"R\"", "\"failing_pixels\": 1",
+          "\"psnr_db\": ", "\"thresholds\": {\"fail\": 0.004"})
+        EXPECT_NE(run.out.find(field), std::string::npos) << field << "\n" << run.out;
+
+    const ProcessResult same = run_brougham(dir, "compare --json " + quoted(dir.path / "ref.exr") +
+                                                     " " + quoted(dir.path / "ref.exr"));
+    EXPECT_NE(same.out.find("\"identical\": true"), std::string::npos) << same.out;
+    EXPECT_NE(same.out.find("\"psnr_db\": null"), std::string::npos) << same.out; // +inf
+}
+
+TEST(CompareCommand, DiffIsWrittenAndItsFailureIsAFileError) {
+    TempDir dir;
+    const std::string pair =
+        quoted(write_exr(dir, "fail.exr", 0.5f, 1)) + " " + quoted(write_exr(dir, "ref.exr"));
+    EXPECT_EQ(
+        run_brougham(dir, "compare " + pair + " --diff " + quoted(dir.path / "diff.png")).exit_code,
+        2);
+    const FloatImage diff = read_image(dir.path / "diff.png");
+    EXPECT_GT(diff.at(0, 0, 0), 0.5f); // the changed pixel is bright
+    EXPECT_EQ(diff.at(1, 0, 0) + diff.at(1, 0, 1) + diff.at(1, 0, 2), 0.0f);
+
+    const fs::path nowhere = dir.path / "no-such-folder" / "diff.png";
+    const ProcessResult run = run_brougham(dir, "compare " + pair + " --diff " + quoted(nowhere));
+    EXPECT_EQ(run.exit_code, 4);
+    EXPECT_EQ(run.err.rfind("brougham: error: " + nowhere.string() + ": ", 0), 0u) << run.err;
+    EXPECT_FALSE(fs::exists(nowhere.parent_path()));
+}
+
+TEST(CompareCommand, UsageErrorsAre64AndHelpShowsTheTable) {
+    TempDir dir;
+    EXPECT_EQ(run_brougham(dir, "compare only-one.png").exit_code, 64);
+    EXPECT_EQ(run_brougham(dir, "compare a.png b.png --fail -1").exit_code, 64);
+    const ProcessResult help = run_brougham(dir, "compare --help");
+    EXPECT_EQ(help.exit_code, 0);
+    EXPECT_NE(help.out.find("2 FAILURE"), std::string::npos) << help.out;
+    EXPECT_NE(help.out.find("3 MISMATCH"), std::string::npos);
+}
