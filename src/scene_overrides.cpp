@@ -26,6 +26,19 @@ std::vector<std::string> split_key_path(std::string_view path) {
     return segments;
 }
 
+std::string trimmed(std::string_view text) {
+    const auto space = [](char c) { return c == ' ' || c == '\t'; };
+    while (!text.empty() && space(text.front())) text.remove_prefix(1);
+    while (!text.empty() && space(text.back())) text.remove_suffix(1);
+    return std::string(text);
+}
+
+bool is_index(std::string_view segment) {
+    return !segment.empty() && std::all_of(segment.begin(), segment.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c));
+    });
+}
+
 bool is_bare_key(std::string_view segment) {
     return !segment.empty() && std::all_of(segment.begin(), segment.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
@@ -40,7 +53,7 @@ public:
         const std::size_t equals = text.find('=');
         if (equals == std::string::npos || equals == 0)
             fail("expected key.path=value (e.g. camera.fov_y=30)");
-        path_ = text.substr(0, equals);
+        path_ = trimmed(std::string_view(text).substr(0, equals)); // "a.b = 1" reads as "a.b=1"
         segments_ = split_key_path(path_);
         for (const std::string& segment : segments_)
             if (!is_bare_key(segment))
@@ -57,7 +70,8 @@ public:
             const std::string& segment = segments_[i];
             const bool last = i + 1 == segments_.size();
             if (toml::table* table = node->as_table()) {
-                node = last ? assign(*table, segment) : child(*table, segment);
+                node = last ? assign(*table, segment)
+                            : child(*table, segment, is_index(segments_[i + 1]));
             } else if (toml::array* array = node->as_array()) {
                 node = last ? assign(*array, segment, walked) : child(*array, segment, walked);
             } else {
@@ -88,15 +102,23 @@ private:
         return toml::key(name, value_document_.source());
     }
 
-    // A new empty table located at this override, for tables the path creates.
+    // A new empty table or array located at this override, for what the path creates.
     toml::table located_table() const {
         toml::table document = parse_located("value = {}");
         return std::move(*document.get("value")->as_table());
     }
+    toml::array located_array() const {
+        toml::table document = parse_located("value = []");
+        return std::move(*document.get("value")->as_array());
+    }
 
-    toml::node* child(toml::table& table, const std::string& name) const {
+    // The node at `name`, created when missing: an array when the next segment is an index
+    // (`light.0.…` in a scene without lights), else a table.
+    toml::node* child(toml::table& table, const std::string& name, bool array_next) const {
         if (toml::node* existing = table.get(name)) return existing;
-        return table.insert_or_assign(located_key(name), located_table()).first->second.as_table();
+        if (array_next)
+            return &table.insert_or_assign(located_key(name), located_array()).first->second;
+        return &table.insert_or_assign(located_key(name), located_table()).first->second;
     }
 
     std::size_t index(const toml::array& array, const std::string& segment,

@@ -44,6 +44,12 @@ std::string format_number(double value) {
     return std::string(text.data(), result.ptr);
 }
 
+std::string format_number(float value) {
+    std::array<char, 32> text{};
+    const auto result = std::to_chars(text.data(), text.data() + text.size(), value);
+    return std::string(text.data(), result.ptr);
+}
+
 FileLoc SceneReader::locate(const toml::source_region& region) const {
     // Override nodes name their `--set` text as their source path; they have no useful line.
     if (region.path && *region.path != file_) return FileLoc{*region.path};
@@ -266,7 +272,9 @@ std::optional<TableReader> TableReader::subtable(std::string_view name,
     if (!node->is_table())
         reader_.fail(*node, key(name),
                      "expected " + std::string(expected) + " (got " + toml_type_name(*node) + ")");
-    return TableReader(reader_, *node->as_table(), key(name), "in " + key(name));
+    // Top-level tables are named by their header, nested ones by their dotted key.
+    const std::string title = key_.empty() ? "in [" + std::string(name) + "]" : "in " + key(name);
+    return TableReader(reader_, *node->as_table(), key(name), title);
 }
 
 } // namespace brougham

@@ -24,8 +24,10 @@ namespace brougham {
 // "a string", "an integer", "a table"…: a node's type as messages name it.
 std::string toml_type_name(const toml::node& node);
 
-// Shortest text that reads back as `value` ("0.1", "1e+30", "nan").
+// Shortest text that reads back as `value` ("0.1", "1e+30", "nan"); the float overload gives
+// "0.1" for 0.1f, where widening it to double first would give "0.10000000149011612".
 std::string format_number(double value);
+std::string format_number(float value);
 
 // Reads single nodes; each read throws brougham::Error at the node when it does not fit.
 class SceneReader {
