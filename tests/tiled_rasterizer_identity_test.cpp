@@ -1,0 +1,198 @@
+// The tiled rasterizer against the reference, bit for bit, on random scenes: random triangle
+// soups and meshes, random quaternion poses, near-plane crossings, huge and sub-pixel
+// triangles, every cull mode, both shading models, 1× and 4× samples, odd viewport sizes.
+
+#include "brougham/raster/reference_rasterizer.hpp"
+#include "brougham/raster/tiled_rasterizer.hpp"
+
+#include <cstring>
+#include <random>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "brougham/camera.hpp"
+#include "brougham/shaders/lambert_shader.hpp"
+#include "brougham/shaders/unlit_shader.hpp"
+#include "brougham/transform.hpp"
+
+namespace brougham {
+namespace {
+
+using Rng = std::mt19937;
+
+float uniform(Rng& rng, float lo, float hi) {
+    return std::uniform_real_distribution<float>(lo, hi)(rng);
+}
+
+Quaternion random_orientation(Rng& rng) {
+    const glm::vec3 axis{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1) + 2.5f};
+    return Quaternion::from_axis_angle(axis, uniform(rng, -3.14f, 3.14f));
+}
+
+// Triangles of every size: sub-pixel slivers, ordinary ones, and some that reach far past
+// the viewport or behind the camera.
+Mesh random_soup(Rng& rng, int triangles) {
+    Mesh mesh;
+    for (int t = 0; t < triangles; ++t) {
+        const float size = std::pow(10.0f, uniform(rng, -3.0f, 0.5f));
+        const glm::vec3 centre{uniform(rng, -2, 2), uniform(rng, -2, 2), uniform(rng, -3, 3)};
+        for (int k = 0; k < 3; ++k) {
+            mesh.positions.push_back(centre + size * glm::vec3(uniform(rng, -1, 1),
+                                                               uniform(rng, -1, 1),
+                                                               uniform(rng, -1, 1)));
+            mesh.normals.push_back({uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)});
+            mesh.colors.push_back({uniform(rng, 0, 1), uniform(rng, 0, 1), uniform(rng, 0, 1)});
+            mesh.indices.push_back(std::uint32_t(mesh.positions.size() - 1));
+        }
+    }
+    return mesh;
+}
+
+// A closed sphere-like mesh sharing vertices (so edges are shared between triangles).
+Mesh random_sphere(Rng& rng, int rings, int segments) {
+    Mesh mesh;
+    const float radius = uniform(rng, 0.2f, 1.5f);
+    for (int r = 0; r <= rings; ++r)
+        for (int s = 0; s < segments; ++s) {
+            const float theta = 3.14159265f * float(r) / float(rings);
+            const float phi = 2 * 3.14159265f * float(s) / float(segments);
+            const glm::vec3 n{std::sin(theta) * std::cos(phi), std::cos(theta),
+                              std::sin(theta) * std::sin(phi)};
+            mesh.positions.push_back(radius * n);
+            mesh.normals.push_back(n);
+        }
+    for (int r = 0; r < rings; ++r)
+        for (int s = 0; s < segments; ++s) {
+            const auto at = [&](int rr, int ss) {
+                return std::uint32_t(rr * segments + (ss % segments));
+            };
+            mesh.indices.insert(mesh.indices.end(), {at(r, s), at(r + 1, s), at(r + 1, s + 1)});
+            mesh.indices.insert(mesh.indices.end(), {at(r, s), at(r + 1, s + 1), at(r, s + 1)});
+        }
+    return mesh;
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+struct RandomScene {
+    Mesh mesh;
+    glm::mat4 clip_from_object;
+    glm::mat3 normal_matrix;
+    raster::DrawSettings settings;
+    int width, height, samples;
+    bool lambert;
+};
+
+RandomScene make_scene(std::uint32_t seed) {
+    Rng rng(seed);
+    RandomScene s;
+    s.width = 1 + int(rng() % 300);
+    s.height = 1 + int(rng() % 200);
+    s.samples = (rng() % 4 == 0) ? 4 : 1;
+    s.mesh = (rng() % 2) ? random_soup(rng, 50 + int(rng() % 400))
+                         : random_sphere(rng, 4 + int(rng() % 20), 6 + int(rng() % 30));
+    Transform transform;
+    transform.orientation = random_orientation(rng);
+    transform.position = {uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1.5f, 1.5f)};
+    transform.scale =
+        glm::vec3(uniform(rng, 0.3f, 2.0f)) * glm::vec3(rng() % 5 == 0 ? -1.0f : 1.0f, 1.0f, 1.0f);
+    Camera camera = Camera::look_at({0, 0, 3}, {0, 0, 0}, {0, 1, 0});
+    camera.near = uniform(rng, 0.05f, 1.0f);
+    camera.far = uniform(rng, 3.0f, 10.0f);
+    if (rng() % 4 == 0) camera.projection = Projection::orthographic;
+    const glm::mat4 world_from_object = transform.world_from_object();
+    s.clip_from_object =
+        camera.clip_from_world(float(s.width) / float(s.height)) * world_from_object;
+    s.normal_matrix = transform.normal_matrix();
+    s.settings.cull = raster::FaceCull(rng() % 3);
+    s.settings.mirrored = transform.mirrors();
+    s.lambert = rng() % 2;
+    return s;
+}
+
+template <class Rasterizer>
+Framebuffer draw(const Rasterizer& rasterizer, const RandomScene& s) {
+    Framebuffer fb(s.width, s.height, s.samples);
+    fb.clear({0.1f, 0.2f, 0.3f, 1.0f});
+    raster::DrawStats stats;
+    if (s.lambert) {
+        LambertShader shader{s.clip_from_object,
+                             s.normal_matrix,
+                             {0.7f, 0.6f, 0.5f},
+                             {0.05f, 0.05f, 0.05f},
+                             {{glm::normalize(glm::vec3(0.3f, 1, 0.5f)), {1, 1, 1}}}};
+        rasterizer.draw(s.mesh, shader, s.settings, fb, stats);
+        rasterizer.draw(s.mesh, shader, s.settings, fb, stats); // a second pass tests depth ties
+    } else {
+        rasterizer.draw(s.mesh, UnlitShader{s.clip_from_object, {1, 0.5f, 0.25f}}, s.settings, fb,
+                        stats);
+    }
+    return fb;
+}
+
+TEST(TiledRasterizerIdentity, MatchesReferenceBitForBitOnRandomScenes) {
+    const raster::ReferenceRasterizer reference;
+    const raster::TiledRasterizer tiled(2);
+    for (std::uint32_t seed = 1; seed <= 240; ++seed) {
+        const RandomScene scene = make_scene(seed);
+        const Framebuffer expected = draw(reference, scene);
+        const Framebuffer got = draw(tiled, scene);
+        ASSERT_TRUE(same_bits(expected.colors(), got.colors())) << "colour differs, seed " << seed;
+        ASSERT_TRUE(same_bits(expected.depths(), got.depths())) << "depth differs, seed " << seed;
+        ASSERT_TRUE(same_bits(expected.overdraw(), got.overdraw()))
+            << "overdraw differs, seed " << seed;
+        ASSERT_TRUE(same_bits(expected.object_ids(), got.object_ids()))
+            << "ids differ, seed " << seed;
+    }
+}
+
+TEST(TiledRasterizerIdentity, SameBitsForAnyThreadCount) {
+    for (std::uint32_t seed = 1000; seed < 1030; ++seed) {
+        const RandomScene scene = make_scene(seed);
+        const Framebuffer one = draw(raster::TiledRasterizer(1), scene);
+        for (const int threads : {2, 3, 7}) {
+            const Framebuffer many = draw(raster::TiledRasterizer(threads), scene);
+            ASSERT_TRUE(same_bits(one.colors(), many.colors()))
+                << "seed " << seed << ", threads " << threads;
+            ASSERT_TRUE(same_bits(one.depths(), many.depths()))
+                << "seed " << seed << ", threads " << threads;
+        }
+    }
+}
+
+// Triangles exactly on tile boundaries and spanning many tiles, on a viewport that is not a
+// multiple of 64.
+TEST(TiledRasterizerIdentity, TileBoundariesAndOddViewports) {
+    const int width = 64 * 3 + 17, height = 64 * 2 + 5;
+    Mesh mesh;
+    const auto ndc = [&](float x, float y) {
+        return glm::vec3((x - 0.5f * width) / (0.5f * width), (0.5f * height - y) / (0.5f * height),
+                         0);
+    };
+    const float xs[] = {0, 63.5f, 64, 64.5f, 128, 192, float(width)};
+    for (float x0 : xs)
+        for (float x1 : xs) {
+            if (x1 <= x0) continue;
+            mesh.positions.insert(mesh.positions.end(),
+                                  {ndc(x0, 0), ndc(x0, float(height)), ndc(x1, 64)});
+            const std::uint32_t b = std::uint32_t(mesh.positions.size() - 3);
+            mesh.indices.insert(mesh.indices.end(), {b, b + 1, b + 2});
+        }
+    for (const int samples : {1, 4}) {
+        Framebuffer expected(width, height, samples), got(width, height, samples);
+        raster::DrawStats stats;
+        raster::DrawSettings settings;
+        settings.cull = raster::FaceCull::none;
+        raster::ReferenceRasterizer{}.draw(mesh, UnlitShader{}, settings, expected, stats);
+        raster::TiledRasterizer(3).draw(mesh, UnlitShader{}, settings, got, stats);
+        EXPECT_TRUE(same_bits(expected.overdraw(), got.overdraw())) << samples << " samples";
+        EXPECT_TRUE(same_bits(expected.colors(), got.colors())) << samples << " samples";
+    }
+}
+
+} // namespace
+} // namespace brougham
