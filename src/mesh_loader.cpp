@@ -1,5 +1,6 @@
 #include "brougham/mesh_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -98,61 +99,97 @@ std::string one_line(std::string text) {
     return text;
 }
 
-// Open addressing (linear probing) from an OBJ corner's index triple to a vertex number.
-// Vertices are numbered in order of first use, so the result does not depend on the hash.
+// From an OBJ corner's index triple to a vertex number. Vertices are numbered in order of
+// first use, so the result depends on no hash or memory layout.
+//
+// Each position keeps a short chain of the vertices made from it (most meshes have one to a
+// few per position, and they were made close together in time, so the walk stays in cache).
+// Positions with more than `chain_limit` vertices (a cone's tip with a normal per face, or a
+// hostile file) continue in an open-addressing hash table, so welding stays linear overall.
 class CornerWelder {
 public:
     struct Key {
-        int position, normal, uv; // 0-based, -1 when absent
+        int position, normal, uv; // 0-based, -1 when absent; position in [0, position_count)
         bool operator==(const Key&) const = default;
     };
 
-    explicit CornerWelder(std::size_t expected_vertices) {
-        std::size_t capacity = 16;
-        while (capacity < 2 * expected_vertices) capacity *= 2;
-        slots_.assign(capacity, empty_slot);
+    CornerWelder(std::size_t position_count, std::size_t expected_vertices)
+        : chain_head_(position_count, none)
+        , chain_length_(position_count, 0) {
         keys_.reserve(expected_vertices);
+        chain_next_.reserve(expected_vertices);
     }
 
     // The vertex number of `key`, a new one if the triple was not seen before.
     std::uint32_t weld(const Key& key) {
-        if (2 * (keys_.size() + 1) > slots_.size()) grow();
-        std::size_t slot = hash(key) & (slots_.size() - 1);
-        while (slots_[slot] != empty_slot) {
-            if (keys_[slots_[slot]] == key) return slots_[slot];
-            slot = (slot + 1) & (slots_.size() - 1);
+        const auto position = static_cast<std::size_t>(key.position);
+        for (std::uint32_t v = chain_head_[position]; v != none; v = chain_next_[v])
+            if (keys_[v] == key) return v;
+        if (chain_length_[position] < chain_limit) {
+            const std::uint32_t vertex = add(key);
+            chain_next_.back() = chain_head_[position];
+            chain_head_[position] = vertex;
+            ++chain_length_[position];
+            return vertex;
         }
-        const auto vertex = static_cast<std::uint32_t>(keys_.size());
-        slots_[slot] = vertex;
-        keys_.push_back(key);
-        return vertex;
+        return weld_overflow(key);
     }
 
     const std::vector<Key>& keys() const { return keys_; }
 
 private:
-    static constexpr std::uint32_t empty_slot = std::numeric_limits<std::uint32_t>::max();
+    static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+    static constexpr std::uint8_t chain_limit = 8;
 
-    static std::size_t hash(const Key& key) {
-        std::uint64_t h = static_cast<std::uint32_t>(key.position);
-        h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(key.normal);
-        h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(key.uv);
-        h ^= h >> 29;
-        h *= 0xBF58476D1CE4E5B9ull;
-        return static_cast<std::size_t>(h ^ (h >> 32));
+    std::uint32_t add(const Key& key) {
+        const auto vertex = static_cast<std::uint32_t>(keys_.size());
+        keys_.push_back(key);
+        chain_next_.push_back(none);
+        return vertex;
     }
 
-    void grow() {
-        slots_.assign(slots_.size() * 2, empty_slot);
-        for (std::uint32_t v = 0; v < keys_.size(); ++v) {
-            std::size_t slot = hash(keys_[v]) & (slots_.size() - 1);
-            while (slots_[slot] != empty_slot) slot = (slot + 1) & (slots_.size() - 1);
-            slots_[slot] = v;
+    // Open addressing with linear probing, for keys whose position's chain is full.
+    std::uint32_t weld_overflow(const Key& key) {
+        if (2 * (overflow_count_ + 1) > overflow_.size()) grow_overflow();
+        std::size_t slot = hash(key) & (overflow_.size() - 1);
+        while (overflow_[slot] != none) {
+            if (keys_[overflow_[slot]] == key) return overflow_[slot];
+            slot = (slot + 1) & (overflow_.size() - 1);
+        }
+        ++overflow_count_;
+        return overflow_[slot] = add(key);
+    }
+
+    void grow_overflow() {
+        std::vector<std::uint32_t> old = std::move(overflow_);
+        overflow_.assign(std::max<std::size_t>(64, 2 * old.size()), none);
+        for (std::uint32_t v : old) {
+            if (v == none) continue;
+            std::size_t slot = hash(keys_[v]) & (overflow_.size() - 1);
+            while (overflow_[slot] != none) slot = (slot + 1) & (overflow_.size() - 1);
+            overflow_[slot] = v;
         }
     }
 
-    std::vector<std::uint32_t> slots_;
-    std::vector<Key> keys_;
+    // splitmix64's finalizer over the packed triple.
+    static std::size_t hash(const Key& key) {
+        std::uint64_t x = static_cast<std::uint32_t>(key.position) |
+                          std::uint64_t{static_cast<std::uint32_t>(key.normal)} << 32;
+        x ^= std::uint64_t{static_cast<std::uint32_t>(key.uv)} * 0x9E3779B97F4A7C15ull;
+        x ^= x >> 30;
+        x *= 0xBF58476D1CE4E5B9ull;
+        x ^= x >> 27;
+        x *= 0x94D049BB133111EBull;
+        x ^= x >> 31;
+        return static_cast<std::size_t>(x);
+    }
+
+    std::vector<std::uint32_t> chain_head_;  // per position: its newest vertex, or none
+    std::vector<std::uint8_t> chain_length_; // per position: vertices in its chain
+    std::vector<std::uint32_t> chain_next_;  // per vertex: the next older one of its position
+    std::vector<std::uint32_t> overflow_;    // hash slots: vertex numbers, or none
+    std::size_t overflow_count_ = 0;
+    std::vector<Key> keys_; // per vertex
 };
 
 struct ObjData {
@@ -326,7 +363,7 @@ Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
     mesh.indices.reserve(corner_count);
     std::vector<int> triangle_materials;
     triangle_materials.reserve(corner_count / 3);
-    CornerWelder welder(position_count);
+    CornerWelder welder(position_count, position_count);
     for (const tinyobj::shape_t& shape : data.shapes) {
         const auto& indices = shape.mesh.indices;
         std::size_t corner = 0;

@@ -107,6 +107,23 @@ TEST_F(MeshLoader, DeindexesByIndexTriple) {
     EXPECT_EQ(m.uvs[4], glm::vec2(0.5f, 0.5f));
 }
 
+TEST_F(MeshLoader, ManyVerticesOnOnePositionWeldExactly) {
+    // A fan whose centre has a different normal in each of 40 faces (past the per-position
+    // chain, into the overflow table), written twice: the second copy adds no vertex.
+    std::string text = "v 0 0 0\n";
+    for (int k = 0; k < 40; ++k) text += "v " + std::to_string(k) + " 1 0\nvn 0 0 1\n";
+    for (int copy = 0; copy < 2; ++copy)
+        for (int k = 1; k <= 40; ++k)
+            text += "f 1//" + std::to_string(k) + " " + std::to_string(k + 1) + "//" +
+                    std::to_string(k) + " " + std::to_string(k % 40 + 2) + "//" +
+                    std::to_string(k) + "\n";
+    Diagnostics d;
+    const Mesh m = load_obj(write("fan.obj", text), d);
+    ASSERT_EQ(m.triangle_count(), 80u);
+    EXPECT_EQ(m.vertex_count(), 40u + 80u);
+    for (std::size_t c = 0; c < 120; ++c) EXPECT_EQ(m.indices[c], m.indices[c + 120]) << c;
+}
+
 TEST_F(MeshLoader, RelativeIndicesResolve) {
     Diagnostics d;
     const Mesh m = load_obj(write("r.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n"

@@ -25,8 +25,8 @@
 // - colours only when every `v` line carries `r g b` (the `v x y z r g b` extension);
 // - materials from every MTL the file names, texture paths resolved relative to that MTL's
 //   folder; material ranges cover all triangles, material -1 where a face names none.
-// Loading is O(corners) time and memory; the file's vertices are de-indexed through an open
-// hash table on the (position, normal, uv) index triple, numbered in first-use order.
+// Loading is O(corners) time and memory; the file's vertices are de-indexed per position
+// (a short chain, then a hash table) on the (position, normal, uv) triple, in first-use order.
 
 #include <filesystem>
 
