@@ -48,8 +48,9 @@ public:
         const RenderTarget target = RenderTarget::of(fb);
         const Viewport viewport{fb.width(), fb.height()};
         double ms_raster = 0;
-        run_primitive_stage(vertices.data(), mesh.indices.data(), 0, mesh.triangle_count(),
-                            viewport, settings, stats, [&](const auto& tri) {
+        const auto [first, last] = settings.triangles_of(mesh.triangle_count());
+        run_primitive_stage(vertices.data(), mesh.indices.data(), first, last, viewport, settings,
+                            stats, [&](const auto& tri) {
                                 StageTimer raster_timer;
                                 rasterize(shader, tri, settings, target, stats);
                                 ms_raster += raster_timer.lap_ms();

@@ -81,13 +81,16 @@ private:
 
         const Viewport viewport{fb.width(), fb.height()};
         const TileGrid grid(fb.width(), fb.height());
-        const std::size_t triangle_count = mesh.triangle_count();
+        // The draw's triangles [draw_first, draw_last), split into fixed ranges from its start.
+        const DrawSettings::TriangleRange drawn = settings.triangles_of(mesh.triangle_count());
+        const std::size_t draw_first = drawn.first, draw_last = drawn.last;
+        const std::size_t triangle_count = draw_last - draw_first;
         std::vector<Range<N>> ranges((triangle_count + triangles_per_range - 1) /
                                      triangles_per_range);
         tbb::parallel_for(std::size_t(0), ranges.size(), [&](std::size_t r) {
             Range<N>& range = ranges[r];
-            const std::size_t first = r * triangles_per_range;
-            const std::size_t last = std::min(triangle_count, first + triangles_per_range);
+            const std::size_t first = draw_first + r * triangles_per_range;
+            const std::size_t last = std::min(draw_last, first + triangles_per_range);
             run_primitive_stage(
                 vertices.data(), mesh.indices.data(), first, last, viewport, settings, range.stats,
                 [&](const SetupTriangle<N>& tri) { range.triangles.push_back(tri); });
