@@ -1,0 +1,12 @@
+# The installed package works for a user: `cmake --install` this build into a scratch prefix
+# under the build directory, then configure, build and run examples/consumer against it with
+# CMAKE_PREFIX_PATH (find_package(brougham) -> brougham::brougham_core).
+add_test(NAME install_consumer
+         COMMAND ${CMAKE_COMMAND}
+                 -D BUILD_DIR=${PROJECT_BINARY_DIR}
+                 -D CONSUMER_SOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/consumer
+                 -D WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                 -D GENERATOR=${CMAKE_GENERATOR}
+                 -D CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
+set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 900)
