@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 #include <toml++/toml.h>
 
+#include "scene_objects.hpp"
 #include "scene_overrides.hpp"
 #include "scene_reader.hpp"
 
@@ -23,95 +24,6 @@ namespace brougham {
 namespace {
 
 constexpr float degrees_to_radians = static_cast<float>(std::numbers::pi / 180.0);
-
-std::string vec3_text(glm::vec3 v) {
-    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "[" + std::string.
-    std::string text(1, '[');
-    for (int i = 0; i < 3; ++i) {
-        if (i > 0) text += ", ";
-        text += format_number(v[i]);
-    }
-    text += ']';
-    return text;
-}
-
-// The element of a 3-vector key, to point a message at the offending component.
-const toml::node& component(const TableReader& table, std::string_view name, int i) {
-    return *table.find(name)->as_array()->get(static_cast<std::size_t>(i));
-}
-
-// A linear RGB colour: three finite numbers, none negative.
-std::optional<glm::vec3> color(const TableReader& table, std::string_view name) {
-    const std::optional<glm::vec3> rgb = table.vec3(name);
-    if (!rgb) return std::nullopt;
-    for (int i = 0; i < 3; ++i)
-        if ((*rgb)[i] < 0)
-            table.reader().fail(component(table, name, i), table.key(name),
-                                "components must be >= 0 (got " + format_number((*rgb)[i]) + ")");
-    return rgb;
-}
-
-// A non-negative number (intensities, tolerances, exponents).
-std::optional<double> non_negative(const TableReader& table, std::string_view name) {
-    const std::optional<double> value = table.number(name);
-    if (value && *value < 0) table.fail(name, "must be >= 0 (got " + format_number(*value) + ")");
-    return value;
-}
-
-// A path relative to the scene's folder; empty strings cannot name a file.
-std::optional<std::filesystem::path> scene_path(const TableReader& table, std::string_view name,
-                                                const std::filesystem::path& folder) {
-    const std::optional<std::string> text = table.string(name);
-    if (!text) return std::nullopt;
-    if (text->empty()) table.fail(name, "must not be empty (it names a file)");
-    const std::filesystem::path path(*text);
-    return (path.is_absolute() ? path : folder / path).lexically_normal();
-}
-
-// `scale`: one number for all axes, or [sx, sy, sz]; no component zero (it would flatten the
-// object and make its normal matrix singular).
-std::optional<glm::vec3> scale(const TableReader& table, std::string_view name) {
-    const toml::node* node = table.find(name);
-    if (!node) return std::nullopt;
-    if (node->is_number()) {
-        const double s = *table.number(name);
-        if (static_cast<float>(s) == 0)
-            table.fail(name, "must not be zero (got " + format_number(s) + ")");
-        return glm::vec3(static_cast<float>(s));
-    }
-    if (!node->is_array())
-        table.fail(name, "expected a number or an array of 3 numbers (got " +
-                             toml_type_name(*node) + ")");
-    const glm::vec3 s = *table.vec3(name);
-    for (int i = 0; i < 3; ++i)
-        if (s[i] == 0)
-            table.reader().fail(component(table, name, i), table.key(name),
-                                "components must not be zero (got " + vec3_text(s) + ")");
-    return s;
-}
-
-// The tables of a `[[name]]` array (empty when absent).
-std::vector<TableReader> array_of_tables(const TableReader& root, std::string_view name) {
-    std::vector<TableReader> tables;
-    const toml::node* node = root.find(name);
-    if (!node) return tables;
-    const std::string header = "[[" + std::string(name) + "]]";
-    const toml::array* array = node->as_array();
-    if (!array)
-        root.fail(name,
-                  "expected " + header + " tables (got " + toml_type_name(*node) +
-                      (node->is_table() ? "; write " + header + ", not [" + std::string(name) + "])"
-                                        : ")"));
-    for (std::size_t i = 0; i < array->size(); ++i) {
-        const toml::node& element = *array->get(i);
-        const std::string key = root.key(name) + "." + std::to_string(i);
-        if (!element.is_table())
-            root.reader().fail(element, key,
-                               "expected a table (got " + toml_type_name(element) + ")");
-        tables.emplace_back(root.reader(), *element.as_table(), key, "in " + header);
-    }
-    return tables;
-}
 
 ImageSettings read_image(const TableReader& root) {
     ImageSettings image;
@@ -126,7 +38,7 @@ ImageSettings read_image(const TableReader& root) {
                                   std::to_string(*pixels) + ")");
         (side == "width" ? image.width : image.height) = static_cast<int>(*pixels);
     }
-    image.background = color(*table, "background").value_or(image.background);
+    image.background = table->color("background").value_or(image.background);
     if (const auto samples = table->integer("samples")) {
         if (*samples != 1 && *samples != 4)
             table->fail("samples", "must be 1 or 4 (got " + std::to_string(*samples) + ")");
@@ -158,7 +70,7 @@ Camera read_camera(const TableReader& root) {
         const glm::vec3 target = *table->vec3("look_at");
         const glm::vec3 up = table->vec3("up").value_or(glm::vec3(0, 1, 0));
         if (target == position)
-            table->fail("look_at", "equals camera.position " + vec3_text(position) +
+            table->fail("look_at", "equals camera.position " + format_vec3(position) +
                                        " (the camera must look somewhere)");
         if (up == glm::vec3(0)) table->fail("up", "must not be zero");
         try {
@@ -207,7 +119,7 @@ Camera read_camera(const TableReader& root) {
 
 std::vector<Light> read_lights(const TableReader& root) {
     std::vector<Light> lights;
-    for (const TableReader& table : array_of_tables(root, "light")) {
+    for (const TableReader& table : root.tables("light")) {
         table.allow_only({"type", "direction", "position", "color", "intensity", "shadows"});
         Light light;
         light.where = table.where();
@@ -231,105 +143,12 @@ std::vector<Light> read_lights(const TableReader& root) {
             light.direction = glm::normalize(*direction);
         }
         light.position = table.vec3("position").value_or(light.position);
-        light.color = color(table, "color").value_or(light.color);
-        light.intensity = static_cast<float>(non_negative(table, "intensity").value_or(1.0));
+        light.color = table.color("color").value_or(light.color);
+        light.intensity = static_cast<float>(table.non_negative("intensity").value_or(1.0));
         light.shadows = table.boolean("shadows").value_or(false);
         lights.push_back(light);
     }
     return lights;
-}
-
-MaterialOverride read_material(const TableReader& object, const std::filesystem::path& folder) {
-    MaterialOverride material;
-    const auto table =
-        object.subtable("material", "a table { shading, color, texture, specular, shininess }");
-    if (!table) return material;
-    table->allow_only({"shading", "color", "texture", "specular", "shininess"});
-    material.shading = table->choice<Shading>("shading", {{"unlit", Shading::unlit},
-                                                          {"lambert", Shading::lambert},
-                                                          {"blinn_phong", Shading::blinn_phong},
-                                                          {"normals", Shading::normals}});
-    material.color = color(*table, "color");
-    material.texture = scene_path(*table, "texture", folder);
-    material.specular = color(*table, "specular");
-    if (const auto shininess = non_negative(*table, "shininess"))
-        material.shininess = static_cast<float>(*shininess);
-    return material;
-}
-
-std::vector<Keyframe> read_keyframes(const TableReader& object) {
-    std::vector<Keyframe> keyframes;
-    for (const TableReader& table : array_of_tables(object, "keyframe")) {
-        table.allow_only({"time", "position", "orientation", "scale"});
-        Keyframe key;
-        key.where = table.where();
-        key.time = table.reader().number(table.require("time"), table.key("time"));
-        if (key.time < 0)
-            table.fail("time", "must be >= 0 seconds (got " + format_number(key.time) + ")");
-        if (!keyframes.empty() && !(key.time > keyframes.back().time))
-            table.fail("time", "must be later than the previous keyframe's (got " +
-                                   format_number(key.time) + " after " +
-                                   format_number(keyframes.back().time) + ")");
-        key.position = table.vec3("position");
-        key.orientation = table.orientation("orientation");
-        key.scale = scale(table, "scale");
-        keyframes.push_back(key);
-    }
-    return keyframes;
-}
-
-std::optional<Spin> read_spin(const TableReader& object) {
-    const auto table = object.subtable("spin", "a table { axis, degrees_per_second }");
-    if (!table) return std::nullopt;
-    table->allow_only({"axis", "degrees_per_second"});
-    Spin spin;
-    const glm::vec3 axis = table->reader().vec3(table->require("axis"), table->key("axis"));
-    if (axis == glm::vec3(0)) table->fail("axis", "must not be zero");
-    spin.axis = glm::normalize(axis);
-    spin.radians_per_second =
-        static_cast<float>(table->reader().number(table->require("degrees_per_second"),
-                                                  table->key("degrees_per_second"))) *
-        degrees_to_radians;
-    return spin;
-}
-
-std::vector<SceneObject> read_objects(const TableReader& root,
-                                      const std::filesystem::path& folder) {
-    if (!root.has("object")) root.fail("missing required [[object]] (a scene draws at least one)");
-    std::vector<SceneObject> objects;
-    for (const TableReader& table : array_of_tables(root, "object")) {
-        table.allow_only({"mesh", "position", "orientation", "scale", "fit", "normals", "material",
-                          "cull", "keyframe", "spin"});
-        SceneObject object;
-        object.where = table.where();
-        object.mesh_where = table.reader().locate(table.require("mesh"));
-        object.mesh = *scene_path(table, "mesh", folder);
-        object.transform.position = table.vec3("position").value_or(glm::vec3(0));
-        object.transform.orientation =
-            table.orientation("orientation").value_or(Quaternion::identity());
-        object.transform.scale = scale(table, "scale").value_or(glm::vec3(1));
-        object.fit = table.boolean("fit").value_or(false);
-        object.normals = table
-                             .choice<NormalsMode>("normals", {{"auto", NormalsMode::automatic},
-                                                              {"file", NormalsMode::file},
-                                                              {"flat", NormalsMode::flat},
-                                                              {"smooth", NormalsMode::smooth}})
-                             .value_or(NormalsMode::automatic);
-        object.material = read_material(table, folder);
-        object.cull = table
-                          .choice<CullMode>("cull", {{"back", CullMode::back},
-                                                     {"front", CullMode::front},
-                                                     {"none", CullMode::none}})
-                          .value_or(CullMode::back);
-        object.keyframes = read_keyframes(table);
-        object.spin = read_spin(table);
-        for (const Keyframe& key : object.keyframes)
-            if (object.spin && key.orientation)
-                table.fail("spin", "cannot be combined with keyframes that set orientation");
-        objects.push_back(std::move(object));
-    }
-    if (objects.empty()) root.fail("object", "expected at least one [[object]]");
-    return objects;
 }
 
 std::optional<AnimationSettings> read_animation(const TableReader& root) {
@@ -356,13 +175,13 @@ GoldenTolerances read_test(const TableReader& root,
     const auto table = root.subtable("test", "a [test] table");
     if (!table) return test;
     table->allow_only({"fail", "fail_percent", "hard_fail", "warn", "frames"});
-    test.fail = non_negative(*table, "fail");
-    test.fail_percent = non_negative(*table, "fail_percent");
+    test.fail = table->non_negative("fail");
+    test.fail_percent = table->non_negative("fail_percent");
     if (test.fail_percent && *test.fail_percent > 100)
         table->fail("fail_percent",
                     "must be <= 100 (got " + format_number(*test.fail_percent) + ")");
-    test.hard_fail = non_negative(*table, "hard_fail");
-    test.warn = non_negative(*table, "warn");
+    test.hard_fail = table->non_negative("hard_fail");
+    test.warn = table->non_negative("warn");
     if (const toml::node* node = table->find("frames")) {
         const toml::array* frames = node->as_array();
         if (!frames)
@@ -405,7 +224,7 @@ Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
     scene.image = read_image(root);
     scene.camera = read_camera(root);
     scene.lights = read_lights(root);
-    scene.objects = read_objects(root, file.parent_path());
+    scene.objects = read_scene_objects(root, file.parent_path());
     scene.animation = read_animation(root);
     scene.test = read_test(root, scene.animation);
     return scene;

@@ -5,9 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <span>
-#include <stdexcept>
 
 #include "brougham/nearest_key.hpp"
 
@@ -48,6 +46,17 @@ std::string format_number(float value) {
     std::array<char, 32> text{};
     const auto result = std::to_chars(text.data(), text.data() + text.size(), value);
     return std::string(text.data(), result.ptr);
+}
+
+std::string format_vec3(glm::vec3 v) {
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "[" + std::string.
+    std::string text(1, '[');
+    for (int i = 0; i < 3; ++i) {
+        if (i > 0) text += ", ";
+        text += format_number(v[i]);
+    }
+    text += ']';
+    return text;
 }
 
 FileLoc SceneReader::locate(const toml::source_region& region) const {
@@ -140,60 +149,6 @@ std::size_t SceneReader::choice(const toml::node& node, std::string_view key,
          "unknown value '" + std::string(value) + "' (expected one of: " + allowed + ")");
 }
 
-Quaternion SceneReader::orientation(const toml::node& node, std::string_view key) const {
-    if (node.is_table()) return orientation_table(node, key);
-    const toml::array* steps = node.as_array();
-    if (!steps)
-        fail(node, key,
-             "expected { axis = [x, y, z], angle = degrees }, { quaternion = [w, x, y, z] } or "
-             "an array of them (got " +
-                 toml_type_name(node) + ")");
-    // Each step turns what came before about the world axes (DESIGN §1).
-    Quaternion total = Quaternion::identity();
-    for (std::size_t i = 0; i < steps->size(); ++i) {
-        const toml::node& step = *steps->get(i);
-        const std::string step_key = std::string(key) + "." + std::to_string(i);
-        if (!step.is_table())
-            fail(step, step_key,
-                 "expected { axis, angle } or { quaternion } (got " + toml_type_name(step) + ")");
-        total = orientation_table(step, step_key) * total;
-    }
-    total.renormalize_if_needed(1e-6f);
-    return total;
-}
-
-Quaternion SceneReader::orientation_table(const toml::node& node, std::string_view key) const {
-    const TableReader table(*this, *node.as_table(), std::string(key), "in " + std::string(key));
-    table.allow_only({"axis", "angle", "quaternion"});
-    if (const toml::node* q = table.find("quaternion")) {
-        if (table.has("axis") || table.has("angle"))
-            table.fail("quaternion", "give either axis and angle or quaternion, not both");
-        const auto v = read_numbers<4>(*this, *q, table.key("quaternion"),
-                                       "an array of 4 numbers [w, x, y, z]");
-        const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
-        if (length == 0) table.fail("quaternion", "must not be zero (a rotation has length 1)");
-        if (std::abs(length - 1) > 1e-3)
-            table.warn("quaternion", "length " + format_number(static_cast<float>(length)) +
-                                         " is not 1 (off by more than 1e-3); normalized");
-        // Normalize in double so the float result is as close to unit as it can be.
-        return {static_cast<float>(v[0] / length), static_cast<float>(v[1] / length),
-                static_cast<float>(v[2] / length), static_cast<float>(v[3] / length)};
-    }
-    if (!table.has("axis") && !table.has("angle"))
-        table.fail("expected axis and angle (degrees), or quaternion = [w, x, y, z]");
-    if (!table.has("angle")) table.fail("missing 'angle' (degrees) next to 'axis'");
-    if (!table.has("axis")) table.fail("missing 'axis' next to 'angle'");
-    const glm::vec3 axis = *table.vec3("axis");
-    const double degrees = *table.number("angle");
-    try {
-        return Quaternion::from_axis_angle(axis,
-                                           static_cast<float>(degrees * std::numbers::pi / 180.0));
-    } catch (const std::invalid_argument&) {
-        // The only way left to fail: an axis whose length is zero (or underflows to it).
-        table.fail("axis", "must not be zero");
-    }
-}
-
 std::string TableReader::key(std::string_view name) const {
     return key_.empty() ? std::string(name) : key_ + "." + std::string(name);
 }
@@ -263,6 +218,48 @@ std::optional<glm::vec3> TableReader::vec3(std::string_view name) const {
 std::optional<Quaternion> TableReader::orientation(std::string_view name) const {
     if (const toml::node* node = find(name)) return reader_.orientation(*node, key(name));
     return std::nullopt;
+}
+
+const toml::node& TableReader::component(std::string_view name, int i) const {
+    return *require(name).as_array()->get(static_cast<std::size_t>(i));
+}
+
+std::optional<glm::vec3> TableReader::color(std::string_view name) const {
+    const std::optional<glm::vec3> rgb = vec3(name);
+    if (!rgb) return std::nullopt;
+    for (int i = 0; i < 3; ++i)
+        if ((*rgb)[i] < 0)
+            reader_.fail(component(name, i), key(name),
+                         "components must be >= 0 (got " + format_number((*rgb)[i]) + ")");
+    return rgb;
+}
+
+std::optional<double> TableReader::non_negative(std::string_view name) const {
+    const std::optional<double> value = number(name);
+    if (value && *value < 0) fail(name, "must be >= 0 (got " + format_number(*value) + ")");
+    return value;
+}
+
+std::vector<TableReader> TableReader::tables(std::string_view name) const {
+    std::vector<TableReader> tables;
+    const toml::node* node = find(name);
+    if (!node) return tables;
+    const std::string header = "[[" + std::string(name) + "]]";
+    const toml::array* array = node->as_array();
+    if (!array)
+        fail(name,
+             "expected " + header + " tables (got " + toml_type_name(*node) +
+                 (node->is_table() ? "; write " + header + ", not [" + std::string(name) + "])"
+                                   : ")"));
+    for (std::size_t i = 0; i < array->size(); ++i) {
+        const toml::node& element = *array->get(i);
+        const std::string element_key = key(name) + "." + std::to_string(i);
+        if (!element.is_table())
+            reader_.fail(element, element_key,
+                         "expected a table (got " + toml_type_name(element) + ")");
+        tables.emplace_back(reader_, *element.as_table(), element_key, "in " + header);
+    }
+    return tables;
 }
 
 std::optional<TableReader> TableReader::subtable(std::string_view name,

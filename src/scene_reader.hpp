@@ -28,6 +28,7 @@ std::string toml_type_name(const toml::node& node);
 // "0.1" for 0.1f, where widening it to double first would give "0.10000000149011612".
 std::string format_number(double value);
 std::string format_number(float value);
+std::string format_vec3(glm::vec3 value); // "[1, 0, 0.5]"
 
 // Reads single nodes; each read throws brougham::Error at the node when it does not fit.
 class SceneReader {
@@ -58,7 +59,8 @@ public:
     // `{ axis = [x, y, z], angle = degrees }`, `{ quaternion = [w, x, y, z] }`, or an array of
     // those applied in order (total = local * total). A zero axis or quaternion fails; a
     // quaternion whose length is off 1 by more than 1e-3 warns. The result is unit length.
-    Quaternion orientation(const toml::node& node, std::string_view key) const;
+    Quaternion orientation(const toml::node& node,
+                           std::string_view key) const; // scene_orientation.cpp
 
 private:
     Quaternion orientation_table(const toml::node& node, std::string_view key) const;
@@ -101,6 +103,14 @@ public:
     std::optional<std::string> string(std::string_view name) const;
     std::optional<glm::vec3> vec3(std::string_view name) const;
     std::optional<Quaternion> orientation(std::string_view name) const;
+    // A linear RGB colour: a 3-vector with no component negative.
+    std::optional<glm::vec3> color(std::string_view name) const;
+    // A number >= 0 (intensities, tolerances, exponents).
+    std::optional<double> non_negative(std::string_view name) const;
+    // The tables of a `[[name]]` array (empty when absent).
+    std::vector<TableReader> tables(std::string_view name) const;
+    // Element i of the array at `name`, to point a message at one component.
+    const toml::node& component(std::string_view name, int i) const;
 
     // An enum from its names: `choice<Cull>("cull", {{"back", Cull::back}, …})`.
     template <typename Enum>

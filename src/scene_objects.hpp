@@ -1,0 +1,17 @@
+#pragma once
+// Reading the scene's `[[object]]` tables (see scene_parser.cpp for the other sections).
+
+#include <filesystem>
+#include <vector>
+
+#include "brougham/scene.hpp"
+#include "scene_reader.hpp"
+
+namespace brougham {
+
+// Every `[[object]]` of the scene's top-level table, validated; meshes and textures resolved
+// against `folder` (the scene file's). Fails when there is none.
+std::vector<SceneObject> read_scene_objects(const TableReader& root,
+                                            const std::filesystem::path& folder);
+
+} // namespace brougham
