@@ -1,0 +1,116 @@
+#pragma once
+// Golden-image checking: render scenes and compare them with their goldens (DESIGN §6, the
+// library behind `brougham check`; docs in tests/README.md).
+//
+// For each scene, for each checked frame (frame 0, or the frames `[test] frames` lists), the
+// goldens are the files present among
+//     <golden>/<stem>.png  and  <golden>/<stem>.exr          (no `[test] frames`)
+//     <golden>/<stem>.<frame>.png  and  .exr                 (with `[test] frames`)
+// Each present golden is compared with a fresh render written in the same format (PNG: sRGB
+// 8-bit; EXR: linear R,G,B,A,Z) under the scene's `[test]` tolerances (else the compare
+// defaults). When neither file exists the PNG golden is reported *missing*, a FAILURE.
+// A scene's verdict is the worst of its comparisons; a scene that cannot be parsed, loaded
+// or rendered is a FILE ERROR.
+//
+// What is written, and where:
+//   - in the report folder, for each failing comparison (verdict ≥ FAILURE): the new image
+//     `<base>.new.png` (and `<base>.new.exr` for an EXR golden) and, when the images could be
+//     compared, the heatmap `<base>.diff.png` (`<base>.exr-diff.png` for the EXR), where
+//     <base> is the golden's name without its extension. Stale files of those names from an
+//     earlier run are removed for comparisons that now pass.
+//   - in the golden folder, only under `update`: each failing or missing golden is rewritten
+//     with the new render (its comparison then counts as PASS and `written` is set).
+// Every write is atomic (atomic_file.hpp). Nothing else is created or removed.
+//
+// An *orphan* is a .png/.exr file in the golden folder whose name is not `<stem>` or
+// `<stem>.<frame>` of a scene file (*.toml) in any folder the checked scenes come from.
+//
+// Deterministic: the renders are bit-identical for every thread count (DESIGN §2), so the
+// verdicts and the new images do not depend on `threads`.
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "brougham/image_compare.hpp"
+#include "brougham/scene.hpp"
+
+namespace brougham {
+
+// One golden file compared with its render.
+struct GoldenComparison {
+    std::filesystem::path golden; // <golden>/<base>.png or .exr (may not exist: `missing`)
+    int frame = 0;
+    bool missing = false; // no golden at all for this frame: FAILURE
+    CompareResult result; // for a missing golden: verdict failure, reason says so
+    bool written = false; // rewritten (or created) by `update`; result is then PASS
+
+    // For the report: display PNGs (sRGB 8-bit) as file bytes; empty when not available.
+    std::string new_png;    // the new render
+    std::string golden_png; // the golden (an EXR golden converted for display)
+    std::string diff_png;   // the heatmap (all black when identical)
+
+    // Files left in the report folder (empty when none).
+    std::filesystem::path new_file;  // <base>.new.png (.new.exr for an EXR golden)
+    std::filesystem::path diff_file; // <base>.diff.png / <base>.exr-diff.png
+
+    bool failed() const { return int(result.verdict) >= int(Verdict::failure); }
+};
+
+struct SceneCheck {
+    std::filesystem::path scene_file;
+    std::string stem;               // the scene file's stem: the goldens' base name
+    CompareThresholds thresholds;   // the compare defaults with `[test]` applied
+    bool custom_thresholds = false; // `[test]` set some tolerance
+    std::vector<GoldenComparison> comparisons;
+    Verdict verdict = Verdict::pass;   // worst comparison, or file_error
+    std::string error;                 // why the scene could not be rendered (file_error)
+    std::vector<std::string> warnings; // from parsing and loading
+    double seconds = 0;                // render and compare time
+    int width = 0, height = 0;
+};
+
+struct GoldenCheckOptions {
+    std::filesystem::path golden_dir; // must exist and be a folder
+    std::filesystem::path report_dir; // must exist and be writable (the caller creates it)
+    int threads = 0;                  // rasterizer threads, 0 = all cores
+    bool update = false;              // rewrite failing and missing goldens
+    // Called before each scene (index in [0, total)) and once more with index == total.
+    std::function<void(std::size_t index, std::size_t total, const std::string& stem)> progress;
+};
+
+struct GoldenCheckRun {
+    std::vector<SceneCheck> scenes;             // in the order given
+    std::vector<std::filesystem::path> orphans; // sorted
+    std::vector<std::filesystem::path> written; // goldens written by `update`, in order
+
+    Verdict worst() const; // pass when there are no scenes
+};
+
+// The scene files named by `arguments`: a file as given, a folder as every *.toml directly in
+// it, sorted by name. Throws Error("<arg>: ...") for a path that does not exist or a folder
+// without scenes.
+std::vector<std::filesystem::path>
+expand_scene_arguments(const std::vector<std::filesystem::path>& arguments);
+
+// The tolerances a scene's `[test]` table asks for, on top of the compare defaults.
+CompareThresholds thresholds_for(const GoldenTolerances& test);
+
+// The frames `check` compares, and the golden base name of one: <stem> when the scene has no
+// `[test] frames`, else <stem>.<frame>.
+std::vector<int> checked_frames(const Scene& scene);
+std::string golden_base_name(const Scene& scene, const std::string& stem, int frame);
+
+// Checks every scene (see above). Throws Error only when the golden folder is not a folder;
+// a per-scene problem becomes that scene's FILE ERROR.
+GoldenCheckRun run_golden_check(const std::vector<std::filesystem::path>& scene_files,
+                                const GoldenCheckOptions& options);
+
+// The orphans of `golden_dir` given the scene files checked (see above), sorted.
+std::vector<std::filesystem::path>
+find_orphan_goldens(const std::filesystem::path& golden_dir,
+                    const std::vector<std::filesystem::path>& scene_files);
+
+} // namespace brougham

@@ -1,0 +1,350 @@
+// Golden checking (golden_check.hpp): render, write the new image in each golden's format to a
+// private scratch folder, compare, and leave files only where the contract says.
+#include "brougham/golden_check.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <set>
+#include <span>
+#include <system_error>
+
+#include "brougham/atomic_file.hpp"
+#include "brougham/diagnostics.hpp"
+#include "brougham/image_io.hpp"
+#include "brougham/mesh_cache.hpp"
+#include "brougham/resolve.hpp"
+#include "brougham/scene_assets.hpp"
+#include "brougham/scene_renderer.hpp"
+
+namespace brougham {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A folder of its own under the system's temporary folder, removed with everything in it.
+class ScratchFolder {
+public:
+    ScratchFolder() {
+        std::random_device random;
+        for (int attempt = 0; attempt < 100; ++attempt) {
+            path_ = fs::temp_directory_path() / ("brougham-check-" + std::to_string(random()));
+            std::error_code ec;
+            if (fs::create_directory(path_, ec)) return;
+        }
+        throw Error(fs::temp_directory_path().string() + ": cannot create a scratch folder");
+    }
+    ~ScratchFolder() {
+        std::error_code ignored;
+        fs::remove_all(path_, ignored);
+    }
+    ScratchFolder(const ScratchFolder&) = delete;
+    ScratchFolder& operator=(const ScratchFolder&) = delete;
+    const fs::path& path() const { return path_; }
+
+private:
+    fs::path path_;
+};
+
+std::string file_bytes(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path.string() + ": cannot read");
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void write_bytes(const fs::path& target, const std::string& bytes) {
+    write_file_atomically(target, std::as_bytes(std::span(bytes.data(), bytes.size())));
+}
+
+void remove_if_present(const fs::path& path) {
+    std::error_code ignored;
+    fs::remove(path, ignored);
+}
+
+bool is_exr(const fs::path& path) {
+    return path.extension() == ".exr";
+}
+
+// The golden converted for display: its R, G, B through the sRGB table (an EXR), or the file.
+std::string golden_display_png(const FloatImage& golden, const fs::path& golden_path,
+                               float exposure, const fs::path& scratch_png) {
+    if (!is_exr(golden_path)) return file_bytes(golden_path);
+    const int r = golden.find_channel("R"), g = golden.find_channel("G"),
+              b = golden.find_channel("B");
+    if (r < 0 || g < 0 || b < 0) return {};
+    std::vector<glm::vec3> pixels(golden.pixel_count());
+    for (int y = 0; y < golden.height; ++y)
+        for (int x = 0; x < golden.width; ++x)
+            pixels[std::size_t(y) * std::size_t(golden.width) + std::size_t(x)] = {
+                golden.at(x, y, std::size_t(r)), golden.at(x, y, std::size_t(g)),
+                golden.at(x, y, std::size_t(b))};
+    write_png_rgb8(pixels, golden.width, golden.height, scratch_png, PixelEncoding::srgb, exposure);
+    return file_bytes(scratch_png);
+}
+
+Image render_frame(const Scene& scene, const SceneAssets& assets, int frame, int threads) {
+    // Animation is not implemented yet: only frame 0 (the scene as written) can be rendered.
+    if (frame != 0)
+        throw Error(scene.file.string() + ": [test] frames: frame " + std::to_string(frame) +
+                    " cannot be rendered yet (animation is not implemented); check frame 0");
+    RenderSettings settings;
+    settings.threads = threads;
+    Framebuffer fb = make_framebuffer(scene);
+    raster::DrawStats stats;
+    render_scene(scene, assets, settings, fb, stats);
+    Image image = resolve_framebuffer(fb, scene.camera);
+    image.exposure = scene.image.exposure;
+    image.scene_path = scene.file.string();
+    return image;
+}
+
+struct FrameContext {
+    const Scene& scene;
+    const GoldenCheckOptions& options;
+    const CompareThresholds& thresholds;
+    const fs::path& scratch;
+    GoldenCheckRun& run;
+};
+
+// Compares one golden (present or missing) with the render already written to `new_path`.
+GoldenComparison compare_with_golden(const FrameContext& c, const fs::path& golden,
+                                     const fs::path& new_path, const std::string& new_png,
+                                     int frame, bool missing) {
+    GoldenComparison comparison;
+    comparison.golden = golden;
+    comparison.frame = frame;
+    comparison.missing = missing;
+    comparison.new_png = new_png;
+    const FloatImage new_image = read_image(new_path);
+    if (missing) {
+        comparison.result.verdict = Verdict::failure;
+        comparison.result.width = new_image.width;
+        comparison.result.height = new_image.height;
+        comparison.result.reason = "no golden (" + golden.string() + " or .exr)";
+    } else {
+        FloatImage golden_image;
+        try {
+            golden_image = read_image(golden);
+        } catch (const Error& e) {
+            comparison.result.verdict = Verdict::file_error;
+            comparison.result.reason = e.what();
+        }
+        if (comparison.result.verdict != Verdict::file_error) {
+            comparison.result = compare_images(new_image, golden_image, c.thresholds);
+            const std::string stem = golden.stem().string();
+            comparison.golden_png = golden_display_png(golden_image, golden, c.scene.image.exposure,
+                                                       c.scratch / (stem + ".golden.png"));
+            if (comparison.result.verdict == Verdict::mismatch) {
+                comparison.result.reason =
+                    "cannot compare with " + golden.string() + ": " + comparison.result.reason;
+            } else {
+                HeatmapOptions heatmap;
+                if (c.thresholds.hard_fail > 0) heatmap.full_scale = c.thresholds.hard_fail;
+                const fs::path diff = c.scratch / (golden.filename().string() + ".diff.png");
+                write_heatmap(new_image, golden_image, diff, heatmap);
+                comparison.diff_png = file_bytes(diff);
+            }
+        }
+    }
+    if (c.options.update && comparison.failed()) {
+        write_bytes(golden, file_bytes(new_path));
+        comparison.written = true;
+        comparison.result = compare_images(new_image, new_image, c.thresholds);
+        comparison.golden_png = new_png;
+        c.run.written.push_back(golden);
+    }
+    return comparison;
+}
+
+// Leaves the new image and the heatmap of each failing comparison in the report folder and
+// removes stale ones of passing comparisons.
+void update_report_files(const fs::path& report, const std::string& base,
+                         const fs::path& scratch_png, const fs::path& scratch_exr,
+                         std::vector<GoldenComparison>& comparisons) {
+    bool any_failed = false;
+    for (const GoldenComparison& g : comparisons) any_failed = any_failed || g.failed();
+    const fs::path new_png = report / (base + ".new.png");
+    if (!any_failed) remove_if_present(new_png);
+    for (GoldenComparison& g : comparisons) {
+        const bool exr = is_exr(g.golden);
+        const fs::path new_file = exr ? report / (base + ".new.exr") : new_png;
+        const fs::path diff_file = report / (base + (exr ? ".exr-diff.png" : ".diff.png"));
+        if (!g.failed()) {
+            if (exr) remove_if_present(new_file);
+            remove_if_present(diff_file);
+            continue;
+        }
+        write_bytes(new_file, file_bytes(exr ? scratch_exr : scratch_png));
+        g.new_file = new_file;
+        if (g.diff_png.empty()) {
+            remove_if_present(diff_file);
+        } else {
+            write_bytes(diff_file, g.diff_png);
+            g.diff_file = diff_file;
+        }
+    }
+    if (any_failed) write_bytes(new_png, file_bytes(scratch_png));
+}
+
+void check_frame(const FrameContext& c, const SceneAssets& assets, const std::string& stem,
+                 int frame, SceneCheck& check) {
+    const Image image = render_frame(c.scene, assets, frame, c.options.threads);
+    check.width = image.width;
+    check.height = image.height;
+    const std::string base = golden_base_name(c.scene, stem, frame);
+    const fs::path scratch_png = c.scratch / (base + ".png");
+    const fs::path scratch_exr = c.scratch / (base + ".exr");
+    write_image(image, scratch_png);
+    const std::string new_png = file_bytes(scratch_png);
+
+    const fs::path golden_png = c.options.golden_dir / (base + ".png");
+    const fs::path golden_exr = c.options.golden_dir / (base + ".exr");
+    std::vector<GoldenComparison> comparisons;
+    const bool has_png = fs::exists(golden_png), has_exr = fs::exists(golden_exr);
+    if (has_png || !has_exr)
+        comparisons.push_back(
+            compare_with_golden(c, golden_png, scratch_png, new_png, frame, !has_png && !has_exr));
+    if (has_exr) {
+        write_image(image, scratch_exr);
+        comparisons.push_back(
+            compare_with_golden(c, golden_exr, scratch_exr, new_png, frame, false));
+    }
+    update_report_files(c.options.report_dir, base, scratch_png, scratch_exr, comparisons);
+    for (GoldenComparison& g : comparisons) check.comparisons.push_back(std::move(g));
+}
+
+SceneCheck check_scene(const fs::path& scene_file, const GoldenCheckOptions& options,
+                       MeshCache& cache, const fs::path& scratch, GoldenCheckRun& run) {
+    const auto start = std::chrono::steady_clock::now();
+    SceneCheck check;
+    check.scene_file = scene_file;
+    check.stem = scene_file.stem().string();
+    try {
+        Diagnostics diagnostics;
+        const Scene scene = parse_scene_file(scene_file, diagnostics);
+        check.thresholds = thresholds_for(scene.test);
+        check.custom_thresholds =
+            scene.test.fail || scene.test.fail_percent || scene.test.hard_fail || scene.test.warn;
+        const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
+        check.warnings = diagnostics.warnings();
+        const FrameContext context{scene, options, check.thresholds, scratch, run};
+        for (int frame : checked_frames(scene))
+            check_frame(context, assets, check.stem, frame, check);
+        for (const GoldenComparison& g : check.comparisons)
+            if (int(g.result.verdict) > int(check.verdict)) check.verdict = g.result.verdict;
+    } catch (const std::exception& e) {
+        check.verdict = Verdict::file_error;
+        check.error = e.what();
+    }
+    check.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return check;
+}
+
+bool all_digits(const std::string& s) {
+    return !s.empty() &&
+           std::all_of(s.begin(), s.end(), [](unsigned char ch) { return std::isdigit(ch); });
+}
+
+} // namespace
+
+Verdict GoldenCheckRun::worst() const {
+    Verdict worst = Verdict::pass;
+    for (const SceneCheck& s : scenes)
+        if (int(s.verdict) > int(worst)) worst = s.verdict;
+    return worst;
+}
+
+std::vector<fs::path> expand_scene_arguments(const std::vector<fs::path>& arguments) {
+    std::vector<fs::path> scenes;
+    for (const fs::path& argument : arguments) {
+        std::error_code ec;
+        if (fs::is_directory(argument, ec)) {
+            std::vector<fs::path> found;
+            for (const fs::directory_entry& entry : fs::directory_iterator(argument, ec))
+                if (entry.path().extension() == ".toml" && entry.is_regular_file(ec))
+                    found.push_back(entry.path());
+            if (ec) throw Error(argument.string() + ": cannot list the folder: " + ec.message());
+            if (found.empty()) throw Error(argument.string() + ": no *.toml scenes in this folder");
+            std::sort(found.begin(), found.end());
+            scenes.insert(scenes.end(), found.begin(), found.end());
+        } else if (fs::exists(argument, ec)) {
+            scenes.push_back(argument);
+        } else {
+            throw Error(argument.string() + ": no such scene file or folder");
+        }
+    }
+    return scenes;
+}
+
+CompareThresholds thresholds_for(const GoldenTolerances& test) {
+    CompareThresholds t;
+    if (test.fail) t.fail = *test.fail;
+    if (test.fail_percent) t.fail_percent = *test.fail_percent;
+    if (test.hard_fail) t.hard_fail = *test.hard_fail;
+    if (test.warn) t.warn = *test.warn;
+    return t;
+}
+
+std::vector<int> checked_frames(const Scene& scene) {
+    if (scene.test.frames.empty()) return {0};
+    return scene.test.frames;
+}
+
+std::string golden_base_name(const Scene& scene, const std::string& stem, int frame) {
+    if (scene.test.frames.empty()) return stem;
+    return stem + "." + std::to_string(frame);
+}
+
+std::vector<fs::path> find_orphan_goldens(const fs::path& golden_dir,
+                                          const std::vector<fs::path>& scene_files) {
+    std::set<std::string> stems;
+    std::set<fs::path> folders;
+    for (const fs::path& scene : scene_files) {
+        stems.insert(scene.stem().string());
+        folders.insert(scene.parent_path().empty() ? fs::path(".") : scene.parent_path());
+    }
+    std::error_code ec;
+    for (const fs::path& folder : folders)
+        for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec))
+            if (entry.path().extension() == ".toml") stems.insert(entry.path().stem().string());
+
+    std::vector<fs::path> orphans;
+    for (const fs::directory_entry& entry : fs::directory_iterator(golden_dir, ec)) {
+        const fs::path& p = entry.path();
+        const std::string name = p.filename().string();
+        if (name.starts_with('.') || (p.extension() != ".png" && p.extension() != ".exr") ||
+            !entry.is_regular_file(ec))
+            continue;
+        const std::string base = p.stem().string();
+        const std::size_t dot = base.rfind('.');
+        const bool framed = dot != std::string::npos && all_digits(base.substr(dot + 1)) &&
+                            stems.contains(base.substr(0, dot));
+        if (!stems.contains(base) && !framed) orphans.push_back(p);
+    }
+    std::sort(orphans.begin(), orphans.end());
+    return orphans;
+}
+
+GoldenCheckRun run_golden_check(const std::vector<fs::path>& scene_files,
+                                const GoldenCheckOptions& options) {
+    std::error_code ec;
+    if (!fs::is_directory(options.golden_dir, ec))
+        throw Error(options.golden_dir.string() + ": the golden folder does not exist");
+    GoldenCheckRun run;
+    ScratchFolder scratch;
+    MeshCache cache;
+    for (std::size_t i = 0; i < scene_files.size(); ++i) {
+        if (options.progress) options.progress(i, scene_files.size(), scene_files[i].stem());
+        run.scenes.push_back(check_scene(scene_files[i], options, cache, scratch.path(), run));
+    }
+    if (options.progress) options.progress(scene_files.size(), scene_files.size(), "");
+    run.orphans = find_orphan_goldens(options.golden_dir, scene_files);
+    return run;
+}
+
+} // namespace brougham
