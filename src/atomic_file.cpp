@@ -50,10 +50,13 @@ AtomicFile::AtomicFile(std::filesystem::path target)
     std::uniform_int_distribution<unsigned> digit(0, 35);
     const char* alphabet = "0123456789abcdefghijklmnopqrstuvwxyz";
     for (int attempt = 0; attempt < 64; ++attempt) {
-        std::string suffix;
-        for (int i = 0; i < 8; ++i) suffix += alphabet[digit(entropy)];
-        std::filesystem::path candidate = folder / ("." + target_.stem().string() + "." + suffix +
-                                                    ".tmp" + target_.extension().string());
+        std::string name(1, '.');
+        name += target_.stem().string();
+        name += '.';
+        for (int i = 0; i < 8; ++i) name += alphabet[digit(entropy)];
+        name += ".tmp";
+        name += target_.extension().string();
+        std::filesystem::path candidate = folder / name;
         const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (fd >= 0) {
             ::close(fd);

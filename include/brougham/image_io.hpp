@@ -57,8 +57,9 @@ WriteSummary write_png_rgb8(std::span<const glm::vec3> pixels, int width, int he
 void write_png_rgb8(std::span<const std::uint8_t> rgb, int width, int height,
                     const std::filesystem::path& path);
 
-// Pixels as a file holds them, converted to float: 8-bit files give code/255 (decoded from
-// the file, *not* linearized), float files their values. Row 0 is the top.
+// Pixels as a file holds them, converted to float: integer files give code/max (8-bit:
+// code/255; decoded from the file, *not* linearized), float files their values. Row 0 is the
+// top.
 struct FloatImage {
     int width = 0;
     int height = 0;

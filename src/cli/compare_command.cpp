@@ -8,6 +8,7 @@
 
 #include "brougham/diagnostics.hpp"
 #include "brougham/image_compare.hpp"
+#include "brougham/image_io.hpp"
 #include "cli/command.hpp"
 
 namespace brougham::cli {
@@ -70,7 +71,16 @@ void print_text(const CompareOptions& o, const CompareResult& r) {
 }
 
 int run_compare(const CompareOptions& o) {
-    CompareResult result = compare_files(o.new_path, o.reference_path, o.thresholds);
+    CompareResult result;
+    FloatImage new_image, reference;
+    try {
+        new_image = read_image(o.new_path);
+        reference = read_image(o.reference_path);
+        result = compare_images(new_image, reference, o.thresholds);
+    } catch (const Error& e) {
+        result.verdict = Verdict::file_error;
+        result.reason = e.what();
+    }
     if (result.verdict == Verdict::mismatch)
         result.reason = o.new_path.string() + ": cannot compare with " + o.reference_path.string() +
                         ": " + result.reason;
@@ -80,9 +90,7 @@ int run_compare(const CompareOptions& o) {
         try {
             HeatmapOptions heatmap;
             if (o.thresholds.hard_fail > 0) heatmap.full_scale = o.thresholds.hard_fail;
-            // Read again rather than keep both images alive through compare_files' API.
-            write_heatmap(read_image(o.new_path), read_image(o.reference_path), o.diff_path,
-                          heatmap);
+            write_heatmap(new_image, reference, o.diff_path, heatmap);
         } catch (const Error& e) {
             result.verdict = Verdict::file_error;
             result.reason = e.what();
