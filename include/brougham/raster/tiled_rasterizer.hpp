@@ -12,10 +12,13 @@
 //                    or accepted whole from the edge functions at the block's corners, and only
 //                    partial blocks test sample by sample
 //   pixel stage      the reference's own shade_pixel                       (pixel_stage.hpp)
+// Large draws go through these stages in batches of ranges_per_batch ranges (in order), so the
+// set-up triangles held at once stay bounded (~350 B each) whatever the mesh size.
 // The same set-up triangles reach each pixel in the same order with the same coverage masks as
 // in the reference rasterizer, and the pixel stage is shared code: hence the same bits.
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -25,11 +28,13 @@
 
 #include "brougham/framebuffer.hpp"
 #include "brougham/mesh.hpp"
+#include "brougham/raster/block_coverage.hpp"
 #include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/draw_stats.hpp"
 #include "brougham/raster/pixel_stage.hpp"
 #include "brougham/raster/primitive_stage.hpp"
 #include "brougham/raster/stage_timer.hpp"
+#include "brougham/raster/tile_bins.hpp"
 #include "brougham/raster/tile_grid.hpp"
 #include "brougham/raster/vertex_stage.hpp"
 
@@ -41,7 +46,8 @@ public:
     // derived from the thread count) keep the work split, and so the output, the same anywhere.
     static constexpr std::size_t triangles_per_range = 4096;
     static constexpr std::size_t vertices_per_chunk = 4096;
-    static constexpr int block_size = 8; // pixels per side of a coverage block
+    static constexpr int block_size = coverage_block;   // pixels per side of a coverage block
+    static constexpr std::size_t ranges_per_batch = 64; // 262,144 triangles per batch
 
     // threads ≤ 0: the hardware thread count.
     explicit TiledRasterizer(int threads = 0)
@@ -60,7 +66,7 @@ private:
     template <int N>
     struct Range {
         std::vector<SetupTriangle<N>> triangles;
-        std::vector<std::vector<std::uint32_t>> bins; // per tile: indices into `triangles`
+        TileBins bins; // per tile: indices into `triangles`
         DrawStats stats;
     };
 
@@ -81,44 +87,58 @@ private:
 
         const Viewport viewport{fb.width(), fb.height()};
         const TileGrid grid(fb.width(), fb.height());
+        const RenderTarget target = RenderTarget::of(fb);
         // The draw's triangles [draw_first, draw_last), split into fixed ranges from its start.
         const DrawSettings::TriangleRange drawn = settings.triangles_of(mesh.triangle_count());
         const std::size_t draw_first = drawn.first, draw_last = drawn.last;
         const std::size_t triangle_count = draw_last - draw_first;
-        std::vector<Range<N>> ranges((triangle_count + triangles_per_range - 1) /
-                                     triangles_per_range);
-        tbb::parallel_for(std::size_t(0), ranges.size(), [&](std::size_t r) {
-            Range<N>& range = ranges[r];
-            const std::size_t first = draw_first + r * triangles_per_range;
-            const std::size_t last = std::min(draw_last, first + triangles_per_range);
-            run_primitive_stage(
-                vertices.data(), mesh.indices.data(), first, last, viewport, settings, range.stats,
-                [&](const SetupTriangle<N>& tri) { range.triangles.push_back(tri); });
-        });
-        for (const Range<N>& range : ranges) stats += range.stats;
-        stats.ms_clip_setup += timer.lap_ms();
+        const std::size_t range_count =
+            (triangle_count + triangles_per_range - 1) / triangles_per_range;
+        std::vector<Range<N>> ranges(std::min(range_count, ranges_per_batch));
+        std::vector<std::uint64_t> fragments(std::size_t(grid.tile_count()), 0);
+        for (std::size_t batch = 0; batch < range_count; batch += ranges_per_batch) {
+            const std::size_t batch_ranges = std::min(ranges_per_batch, range_count - batch);
+            tbb::parallel_for(std::size_t(0), batch_ranges, [&](std::size_t r) {
+                Range<N>& range = ranges[r];
+                range.triangles.clear();
+                range.stats = DrawStats{};
+                const std::size_t first = draw_first + (batch + r) * triangles_per_range;
+                const std::size_t last = std::min(draw_last, first + triangles_per_range);
+                // Reserved up front: growing by doubling would copy every set-up triangle
+                // again. (A clipped triangle may fan into several; that rare case grows.)
+                range.triangles.reserve(last - first);
+                run_primitive_stage(vertices.data(), mesh.indices.data(), first, last, viewport,
+                                    settings, range.stats, [&](const SetupTriangle<N>& tri) {
+                                        range.triangles.push_back(tri);
+                                    });
+            });
+            for (std::size_t r = 0; r < batch_ranges; ++r) stats += ranges[r].stats;
+            stats.ms_clip_setup += timer.lap_ms();
 
-        tbb::parallel_for(std::size_t(0), ranges.size(), [&](std::size_t r) {
-            Range<N>& range = ranges[r];
-            range.bins.resize(grid.tile_count());
-            for (std::uint32_t t = 0; t < range.triangles.size(); ++t)
-                grid.for_each_tile(range.triangles[t].min_x, range.triangles[t].min_y,
-                                   range.triangles[t].max_x, range.triangles[t].max_y,
-                                   [&](int tile) { range.bins[std::size_t(tile)].push_back(t); });
-        });
-        stats.ms_binning += timer.lap_ms();
+            tbb::parallel_for(std::size_t(0), batch_ranges, [&](std::size_t r) {
+                Range<N>& range = ranges[r];
+                range.bins.build(grid, std::uint32_t(range.triangles.size()),
+                                 [&](std::uint32_t t, auto&& box) {
+                                     const SetupTriangle<N>& tri = range.triangles[t];
+                                     box(tri.min_x, tri.min_y, tri.max_x, tri.max_y);
+                                 });
+            });
+            stats.ms_binning += timer.lap_ms();
 
-        const RenderTarget target = RenderTarget::of(fb);
-        std::vector<std::uint64_t> fragments(grid.tile_count(), 0);
-        tbb::parallel_for(0, grid.tile_count(), [&](int tile) {
-            const TileRect rect = grid.rect(tile);
-            for (const Range<N>& range : ranges)
-                for (const std::uint32_t t : range.bins[std::size_t(tile)])
-                    rasterize_in_tile(shader, range.triangles[t], rect, settings, target,
-                                      fragments[std::size_t(tile)]);
-        });
+            tbb::parallel_for(0, grid.tile_count(), [&](int tile) {
+                const TileRect rect = grid.rect(tile);
+                std::uint64_t& tile_fragments = fragments[std::size_t(tile)];
+                for (std::size_t r = 0; r < batch_ranges; ++r) {
+                    const Range<N>& range = ranges[r];
+                    for (const std::uint32_t* t = range.bins.begin(tile); t != range.bins.end(tile);
+                         ++t)
+                        rasterize_in_tile(shader, range.triangles[*t], rect, settings, target,
+                                          tile_fragments);
+                }
+            });
+            stats.ms_raster += timer.lap_ms();
+        }
         for (const std::uint64_t f : fragments) stats.fragments += f;
-        stats.ms_raster += timer.lap_ms();
     }
 
     // Where the samples of a block can lie, in sub-pixel units: the box spanned by the sample
@@ -137,8 +157,6 @@ private:
         return {bx0 * subpixel_scale + lo_x, by0 * subpixel_scale + lo_y,
                 bx1 * subpixel_scale + hi_x, by1 * subpixel_scale + hi_y};
     }
-
-    enum class BlockCoverage { none, partial, full };
 
     template <int N>
     static BlockCoverage classify_block(const SetupTriangle<N>& tri, const SampleBox& box) {
@@ -159,6 +177,10 @@ private:
                                   const RenderTarget& target, std::uint64_t& fragments) {
         const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
         const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
+        if (target.samples == 1) {
+            rasterize_in_tile_1x(shader, tri, x_lo, y_lo, x_hi, y_hi, settings, target, fragments);
+            return;
+        }
         const std::uint32_t all_samples = (1u << target.samples) - 1;
         const auto pattern = sample_pattern(target.samples);
         for (int by = y_lo; by <= y_hi; by += block_size) {
@@ -180,6 +202,38 @@ private:
                         }
                         if (mask) shade_pixel(shader, tri, x, y, mask, settings, target, fragments);
                     }
+            }
+        }
+    }
+
+    // The 1× path: the sample is the pixel centre. Blocks are classified from the edge
+    // functions' extremes over their pixel centres; a partial block gets its 64-bit coverage
+    // mask from 8-lane integer rows (raster/block_coverage.hpp); pixels are shaded in the
+    // reference's order within the block (row by row, left to right). Pixel order only matters
+    // within one triangle's fragments, which never overlap, so block order does not change bits.
+    template <Shader S, int N>
+    static void rasterize_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, int x_lo,
+                                     int y_lo, int x_hi, int y_hi, const DrawSettings& settings,
+                                     const RenderTarget& target, std::uint64_t& fragments) {
+        const TriangleEdges edges = TriangleEdges::of(tri);
+        for (int by = y_lo; by <= y_hi; by += block_size) {
+            const int by1 = std::min(by + block_size - 1, y_hi);
+            for (int bx = x_lo; bx <= x_hi; bx += block_size) {
+                const int bx1 = std::min(bx + block_size - 1, x_hi);
+                const BlockCoverage coverage = edges.classify(bx, by, bx1, by1);
+                if (coverage == BlockCoverage::none) continue;
+                if (coverage == BlockCoverage::full) {
+                    for (int y = by; y <= by1; ++y)
+                        for (int x = bx; x <= bx1; ++x)
+                            shade_pixel(shader, tri, x, y, 1u, settings, target, fragments);
+                    continue;
+                }
+                for (std::uint64_t mask = edges.coverage_1x(bx, by, bx1 - bx + 1, by1 - by + 1);
+                     mask != 0; mask &= mask - 1) {
+                    const int bit = std::countr_zero(mask);
+                    shade_pixel(shader, tri, bx + (bit & 7), by + (bit >> 3), 1u, settings, target,
+                                fragments);
+                }
             }
         }
     }

@@ -1,0 +1,48 @@
+#pragma once
+// Per-tile lists of triangle indices for one primitive-stage range, stored flat.
+//
+// A counting sort by tile: one pass counts the tiles each triangle's pixel box touches, a prefix
+// sum gives each tile its slice, a second pass fills the slices in triangle order. Two passes
+// over the boxes cost less than one small vector per tile per range (a 1M-triangle draw at
+// 1080p has 245 ranges × 510 tiles), and each tile's ids stay in submission order.
+
+#include <cstdint>
+#include <vector>
+
+#include "brougham/raster/tile_grid.hpp"
+
+namespace brougham::raster {
+
+class TileBins {
+public:
+    // `boxes(i, f)` calls f(min_x, min_y, max_x, max_y) with triangle i's inclusive pixel box.
+    template <class Boxes>
+    void build(const TileGrid& grid, std::uint32_t triangle_count, Boxes&& boxes) {
+        offsets_.assign(std::size_t(grid.tile_count()) + 1, 0);
+        for (std::uint32_t t = 0; t < triangle_count; ++t)
+            boxes(t, [&](int x0, int y0, int x1, int y1) {
+                grid.for_each_tile(x0, y0, x1, y1,
+                                   [&](int tile) { ++offsets_[std::size_t(tile) + 1]; });
+            });
+        for (std::size_t i = 1; i < offsets_.size(); ++i) offsets_[i] += offsets_[i - 1];
+        ids_.resize(offsets_.back());
+        std::vector<std::uint32_t> cursor(offsets_.begin(), offsets_.end() - 1);
+        for (std::uint32_t t = 0; t < triangle_count; ++t)
+            boxes(t, [&](int x0, int y0, int x1, int y1) {
+                grid.for_each_tile(x0, y0, x1, y1,
+                                   [&](int tile) { ids_[cursor[std::size_t(tile)]++] = t; });
+            });
+    }
+
+    // The triangle indices binned into `tile`, in submission order.
+    const std::uint32_t* begin(int tile) const { return ids_.data() + offsets_[std::size_t(tile)]; }
+    const std::uint32_t* end(int tile) const {
+        return ids_.data() + offsets_[std::size_t(tile) + 1];
+    }
+
+private:
+    std::vector<std::uint32_t> offsets_; // tile t's ids are ids_[offsets_[t], offsets_[t + 1])
+    std::vector<std::uint32_t> ids_;
+};
+
+} // namespace brougham::raster

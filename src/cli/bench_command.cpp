@@ -1,0 +1,123 @@
+// `brougham bench SCENE.toml [--repeat N] [--threads N] [--width W --height H]
+//  [--rasterizer tiled|reference]`: load once, one warm-up frame, N timed frames
+// (clear + draw + resolve), one JSON line of timings on stdout.
+
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "brougham/frame_benchmark.hpp"
+#include "brougham/mesh_cache.hpp"
+#include "brougham/scene.hpp"
+#include "brougham/scene_assets.hpp"
+#include "brougham/scene_renderer.hpp"
+#include "cli/command.hpp"
+
+namespace brougham::cli {
+
+namespace {
+
+struct BenchOptions {
+    std::filesystem::path scene;
+    int repeat = 20;
+    int threads = 0;
+    int width = 0, height = 0; // 0: the scene's
+    RasterizerKind rasterizer = RasterizerKind::tiled;
+    std::vector<std::string> overrides;
+};
+
+// Bytes the loaded meshes hold (each shared mesh once): the "mesh data" of issue 8's memory
+// target.
+std::size_t mesh_bytes(const SceneAssets& assets) {
+    std::set<const Mesh*> seen;
+    std::size_t bytes = 0;
+    for (const ObjectAssets& object : assets.objects) {
+        const Mesh* m = object.mesh.get();
+        if (!seen.insert(m).second) continue;
+        bytes += m->positions.size() * sizeof(glm::vec3) + m->normals.size() * sizeof(glm::vec3) +
+                 m->uvs.size() * sizeof(glm::vec2) + m->colors.size() * sizeof(glm::vec3) +
+                 m->indices.size() * sizeof(std::uint32_t) +
+                 m->position_ids.size() * sizeof(std::uint32_t);
+    }
+    return bytes;
+}
+
+// Bytes of the framebuffer (colour, depth and object id per sample, overdraw per pixel).
+std::size_t framebuffer_bytes(const Scene& scene) {
+    const std::size_t pixels = std::size_t(scene.image.width) * std::size_t(scene.image.height);
+    const std::size_t samples = pixels * std::size_t(scene.image.samples);
+    return samples * (sizeof(glm::vec4) + sizeof(float) + sizeof(std::uint32_t)) +
+           pixels * sizeof(std::uint32_t);
+}
+
+int run_bench(const BenchOptions& options) {
+    Diagnostics diagnostics;
+    Scene scene = parse_scene_file(options.scene, diagnostics, options.overrides);
+    if (options.width) scene.image.width = options.width;
+    if (options.height) scene.image.height = options.height;
+    MeshCache cache;
+    const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
+    for (const std::string& w : diagnostics.take_warnings()) print_warning(w);
+
+    RenderSettings settings;
+    settings.rasterizer = options.rasterizer;
+    settings.threads = options.threads;
+    const FrameBenchmarkResult result =
+        run_frame_benchmark(scene, assets, settings, options.repeat);
+    const int threads = options.rasterizer == RasterizerKind::reference
+                            ? 1
+                            : rasterizer_thread_count(options.threads);
+
+    const raster::DrawStats& s = result.last_stats;
+    std::ostringstream out;
+    out << "{\"scene\": \"" << options.scene.generic_string() << "\", \"rasterizer\": \""
+        << (options.rasterizer == RasterizerKind::tiled ? "tiled" : "reference")
+        << "\", \"ms_median\": " << median_ms(result.frames, &FrameTiming::total)
+        << ", \"ms_min\": " << min_ms(result.frames, &FrameTiming::total)
+        << ", \"repeat\": " << result.frames.size() << ", \"triangles\": " << s.triangles_in
+        << ", \"threads\": " << threads << ", \"width\": " << scene.image.width
+        << ", \"height\": " << scene.image.height << ", \"samples\": " << scene.image.samples
+        << ", \"fragments\": " << s.fragments << ", \"culled\": " << s.culled
+        << ", \"mesh_bytes\": " << mesh_bytes(assets)
+        << ", \"framebuffer_bytes\": " << framebuffer_bytes(scene) << ", \"stages_ms_median\": {";
+    const std::pair<const char*, double FrameTiming::*> stages[] = {
+        {"clear", &FrameTiming::clear},           {"vertex", &FrameTiming::vertex},
+        {"clip_setup", &FrameTiming::clip_setup}, {"binning", &FrameTiming::binning},
+        {"raster", &FrameTiming::raster},         {"resolve", &FrameTiming::resolve}};
+    bool first = true;
+    for (const auto& [name, member] : stages) {
+        out << (first ? "" : ", ") << '"' << name << "\": " << median_ms(result.frames, member);
+        first = false;
+    }
+    out << "}}";
+    std::cout << out.str() << std::endl;
+    return 0;
+}
+
+} // namespace
+
+Subcommand add_bench_command(CLI::App& app) {
+    auto options = std::make_shared<BenchOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "bench", "Time steady-state frames (clear + draw + resolve); one JSON line on stdout");
+    sub->add_option("scene", options->scene, "Scene file (TOML)")->required();
+    sub->add_option("--repeat", options->repeat, "Timed frames after one warm-up (default 20)")
+        ->check(CLI::Range(1, 100000));
+    sub->add_option("--threads", options->threads, "Rasterizer threads (default: all cores)")
+        ->check(CLI::Range(1, 1024));
+    sub->add_option("--width", options->width, "Override [image] width")
+        ->check(CLI::Range(1, max_image_side));
+    sub->add_option("--height", options->height, "Override [image] height")
+        ->check(CLI::Range(1, max_image_side));
+    const std::map<std::string, RasterizerKind> rasterizers{
+        {"tiled", RasterizerKind::tiled}, {"reference", RasterizerKind::reference}};
+    sub->add_option("--rasterizer", options->rasterizer,
+                    "tiled (default, parallel) or reference (the scalar oracle)")
+        ->transform(CLI::CheckedTransformer(rasterizers, CLI::ignore_case));
+    sub->add_option("--set", options->overrides,
+                    "Override a scene value: key.path=value (TOML value), e.g. camera.fov_y=30");
+    return {sub, [options] { return run_bench(*options); }};
+}
+
+} // namespace brougham::cli

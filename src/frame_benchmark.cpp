@@ -1,0 +1,71 @@
+#include "brougham/frame_benchmark.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "brougham/framebuffer.hpp"
+#include "brougham/resolve.hpp"
+
+namespace brougham {
+
+namespace {
+
+double ms_between(std::chrono::steady_clock::time_point a,
+                  std::chrono::steady_clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets,
+                           const RenderSettings& settings, Framebuffer& fb,
+                           raster::DrawStats& stats) {
+    stats = raster::DrawStats{};
+    const auto start = std::chrono::steady_clock::now();
+    render_scene(scene, assets, settings, fb, stats);
+    const auto drawn = std::chrono::steady_clock::now();
+    const Image image = resolve_framebuffer(fb, scene.camera);
+    const auto resolved = std::chrono::steady_clock::now();
+
+    FrameTiming t;
+    t.vertex = stats.ms_vertex;
+    t.clip_setup = stats.ms_clip_setup;
+    t.binning = stats.ms_binning;
+    t.raster = stats.ms_raster;
+    const double draw = ms_between(start, drawn);
+    t.clear = std::max(0.0, draw - (t.vertex + t.clip_setup + t.binning + t.raster));
+    t.resolve = ms_between(drawn, resolved);
+    t.total = ms_between(start, resolved);
+    // Keep the resolved image observable so the resolve cannot be optimized away.
+    if (image.width != fb.width()) t.total = -1;
+    return t;
+}
+
+} // namespace
+
+FrameBenchmarkResult run_frame_benchmark(const Scene& scene, const SceneAssets& assets,
+                                         const RenderSettings& settings, int repeat) {
+    FrameBenchmarkResult result;
+    Framebuffer fb = make_framebuffer(scene);
+    time_one_frame(scene, assets, settings, fb, result.last_stats); // warm-up
+    result.frames.reserve(std::size_t(std::max(1, repeat)));
+    for (int i = 0; i < std::max(1, repeat); ++i)
+        result.frames.push_back(time_one_frame(scene, assets, settings, fb, result.last_stats));
+    return result;
+}
+
+double median_ms(const std::vector<FrameTiming>& frames, double FrameTiming::*member) {
+    if (frames.empty()) return 0;
+    std::vector<double> v;
+    v.reserve(frames.size());
+    for (const FrameTiming& f : frames) v.push_back(f.*member);
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double min_ms(const std::vector<FrameTiming>& frames, double FrameTiming::*member) {
+    double best = frames.empty() ? 0 : frames.front().*member;
+    for (const FrameTiming& f : frames) best = std::min(best, f.*member);
+    return best;
+}
+
+} // namespace brougham
