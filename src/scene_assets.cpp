@@ -3,11 +3,13 @@
 #include <filesystem>
 
 #include "brougham/mesh_bounds.hpp"
+#include "brougham/texture_cache.hpp"
 
 namespace brougham {
 
 SceneAssets load_scene_assets(const Scene& scene, MeshCache& cache, Diagnostics& diagnostics) {
     SceneAssets assets;
+    TextureCache textures;
     assets.objects.reserve(scene.objects.size());
     for (const SceneObject& object : scene.objects) {
         std::error_code ec;
@@ -17,6 +19,7 @@ SceneAssets load_scene_assets(const Scene& scene, MeshCache& cache, Diagnostics&
         ObjectAssets loaded;
         loaded.mesh = cache.load(object.mesh, object.normals, diagnostics);
         if (object.fit) loaded.object_from_mesh = fit_matrix(*loaded.mesh);
+        loaded.materials = resolve_object_materials(object, *loaded.mesh, textures, diagnostics);
         assets.objects.push_back(std::move(loaded));
     }
     return assets;

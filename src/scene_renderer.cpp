@@ -3,8 +3,10 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "brougham/lighting.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"
 #include "brougham/raster/tiled_rasterizer.hpp"
+#include "brougham/shaders/blinn_phong_shader.hpp"
 #include "brougham/shaders/lambert_shader.hpp"
 #include "brougham/shaders/normals_shader.hpp"
 #include "brougham/shaders/unlit_shader.hpp"
@@ -13,38 +15,6 @@
 namespace brougham {
 
 namespace {
-
-// The lights as the shaders want them: ambient summed, directional as radiance toward-light.
-struct SceneLighting {
-    glm::vec3 ambient{0, 0, 0};
-    std::vector<DirectionalLightUniform> directional;
-};
-
-SceneLighting lighting_of(const Scene& scene) {
-    SceneLighting lighting;
-    for (const Light& light : scene.lights) {
-        const glm::vec3 radiance = light.color * light.intensity;
-        switch (light.type) {
-        case LightType::ambient:
-            lighting.ambient += radiance;
-            break;
-        case LightType::directional:
-            lighting.directional.push_back({-glm::normalize(light.direction), radiance});
-            break;
-        case LightType::point:
-            break; // drawn by the Blinn-Phong path once it lands
-        }
-    }
-    return lighting;
-}
-
-// The object's colour: the scene's override, else the MTL's Kd, else the default grey.
-glm::vec3 base_color(const SceneObject& object, const Mesh& mesh) {
-    if (object.material.color) return *object.material.color;
-    for (const MaterialRange& range : mesh.material_ranges)
-        if (range.material >= 0) return mesh.materials[std::size_t(range.material)].diffuse;
-    return {0.8f, 0.8f, 0.8f};
-}
 
 raster::FaceCull face_cull(CullMode mode) {
     switch (mode) {
@@ -58,44 +28,80 @@ raster::FaceCull face_cull(CullMode mode) {
     return raster::FaceCull::back;
 }
 
+// What one draw of one material range needs besides the material.
+struct ObjectDraw {
+    glm::mat4 clip_from_object;
+    glm::mat4 world_from_object;
+    glm::mat3 normal_matrix;
+    glm::vec3 camera_position;
+    raster::DrawSettings settings;
+};
+
+// One material range with the shader its material asks for (or the normals view).
+template <class Rasterizer>
+void draw_range(const Rasterizer& rasterizer, const Mesh& mesh, const ResolvedMaterial& material,
+                const LightUniforms& lights, const ObjectDraw& d, ShadingOverride view,
+                Framebuffer& fb, raster::DrawStats& stats) {
+    const SurfaceMaps maps = material.maps();
+    const Shading shading = view == ShadingOverride::normals ? Shading::normals : material.shading;
+    switch (shading) {
+    case Shading::unlit:
+        rasterizer.draw(mesh, UnlitShader{d.clip_from_object, material.diffuse, maps}, d.settings,
+                        fb, stats);
+        break;
+    case Shading::normals:
+        rasterizer.draw(mesh, NormalsShader{d.clip_from_object, d.normal_matrix, maps}, d.settings,
+                        fb, stats);
+        break;
+    case Shading::lambert:
+        rasterizer.draw(mesh,
+                        LambertShader{d.clip_from_object, d.normal_matrix, material.diffuse,
+                                      lights.ambient, lights.directional, lights.point,
+                                      d.world_from_object, maps},
+                        d.settings, fb, stats);
+        break;
+    case Shading::blinn_phong:
+        rasterizer.draw(mesh,
+                        BlinnPhongShader{d.clip_from_object, d.world_from_object, d.normal_matrix,
+                                         d.camera_position, material.diffuse, material.specular,
+                                         material.shininess, lights, maps},
+                        d.settings, fb, stats);
+        break;
+    }
+}
+
 template <class Rasterizer>
 void draw_objects(const Rasterizer& rasterizer, const Scene& scene, const SceneAssets& assets,
                   const RenderSettings& settings, Framebuffer& fb, raster::DrawStats& stats) {
     const float aspect = float(fb.width()) / float(fb.height());
     const glm::mat4 clip_from_world = scene.camera.clip_from_world(aspect);
-    const SceneLighting lighting = lighting_of(scene);
+    const LightUniforms lights = light_uniforms(scene.lights);
+    const glm::vec3 camera_position = scene.camera.position;
 
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];
-        const Mesh& mesh = *assets.objects[i].mesh;
-        const glm::mat4 world_from_object =
-            object.transform.world_from_object() * assets.objects[i].object_from_mesh;
-        const glm::mat4 clip_from_object = clip_from_world * world_from_object;
-        const glm::mat3 normal_matrix = normal_matrix_of(world_from_object);
+        const ObjectAssets& loaded = assets.objects[i];
+        const Mesh& mesh = *loaded.mesh;
+        ObjectDraw d;
+        d.world_from_object = object.transform.world_from_object() * loaded.object_from_mesh;
+        d.clip_from_object = clip_from_world * d.world_from_object;
+        d.normal_matrix = normal_matrix_of(d.world_from_object);
+        d.camera_position = camera_position;
+        d.settings.cull = face_cull(object.cull);
+        d.settings.mirrored = glm::determinant(glm::mat3(d.world_from_object)) < 0;
+        d.settings.object_id = std::uint32_t(i + 1);
 
-        raster::DrawSettings draw;
-        draw.cull = face_cull(object.cull);
-        draw.mirrored = glm::determinant(glm::mat3(world_from_object)) < 0;
-        draw.object_id = std::uint32_t(i + 1);
-
-        const Shading shading = settings.shading == ShadingOverride::normals
-                                    ? Shading::normals
-                                    : object.material.shading.value_or(Shading::lambert);
-        switch (shading) {
-        case Shading::unlit:
-            rasterizer.draw(mesh, UnlitShader{clip_from_object, base_color(object, mesh)}, draw, fb,
-                            stats);
-            break;
-        case Shading::normals:
-            rasterizer.draw(mesh, NormalsShader{clip_from_object, normal_matrix}, draw, fb, stats);
-            break;
-        case Shading::lambert:
-        case Shading::blinn_phong:
-            rasterizer.draw(mesh,
-                            LambertShader{clip_from_object, normal_matrix, base_color(object, mesh),
-                                          lighting.ambient, lighting.directional},
-                            draw, fb, stats);
-            break;
+        // One draw per material range, in order (a mesh without ranges is one default draw).
+        if (mesh.material_ranges.empty()) {
+            draw_range(rasterizer, mesh, loaded.materials.fallback, lights, d, settings.shading, fb,
+                       stats);
+            continue;
+        }
+        for (const MaterialRange& range : mesh.material_ranges) {
+            d.settings.first_triangle = range.first_triangle;
+            d.settings.triangle_count = range.triangle_count;
+            draw_range(rasterizer, mesh, loaded.materials.of(range.material), lights, d,
+                       settings.shading, fb, stats);
         }
     }
 }

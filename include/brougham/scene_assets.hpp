@@ -1,6 +1,7 @@
 #pragma once
 // What a scene needs loaded before it can be drawn: one mesh per object (shared between
-// objects that name the same file and normals mode) and its fit matrix.
+// objects that name the same file and normals mode), its fit matrix and its resolved
+// materials (textures loaded once per scene, shared between materials and objects).
 
 #include <memory>
 #include <vector>
@@ -8,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "brougham/diagnostics.hpp"
+#include "brougham/material.hpp"
 #include "brougham/mesh.hpp"
 #include "brougham/mesh_cache.hpp"
 #include "brougham/scene.hpp"
@@ -17,6 +19,7 @@ namespace brougham {
 struct ObjectAssets {
     std::shared_ptr<const Mesh> mesh; // with the object's normals mode applied
     glm::mat4 object_from_mesh{1.0f}; // fit_matrix(mesh) when `fit = true`, else identity
+    ObjectMaterials materials;        // the MTL ⊕ the object's override (material.hpp)
 };
 
 struct SceneAssets {

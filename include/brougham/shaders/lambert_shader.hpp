@@ -1,48 +1,58 @@
 #pragma once
-// Lambert: albedo · (ambient + Σ max(0, n·l) · intensity · colour), in linear RGB (no 1/π).
-// Normals are interpolated in world space and renormalized per fragment; a back face (drawn
-// when culling is off) is lit as seen from its own side.
+// Lambert: ambient_reflectance · ambient + albedo · Σ max(0, n·l) · radiance, in linear RGB
+// (no 1/π). albedo = Kd · vertex colour · colour texture (see surface.hpp for the maps and the
+// alpha test). Normals are interpolated in world space and renormalized per fragment; a back
+// face (drawn when culling is off) is lit as seen from its own side.
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "brougham/lighting.hpp"
 #include "brougham/raster/shader.hpp"
+#include "brougham/shaders/lit_varyings.hpp"
+#include "brougham/shaders/surface.hpp"
 
 namespace brougham {
 
-// A light as the shaders see it: radiance = colour · intensity.
-struct DirectionalLightUniform {
-    glm::vec3 to_light{0, 1, 0}; // unit vector toward the light (minus the travel direction)
-    glm::vec3 radiance{1, 1, 1};
-};
-
 struct LambertShader {
-    struct Varyings {
-        glm::vec3 normal; // world space, not unit length
-        glm::vec3 color;
-    };
+    using Varyings = SurfaceVaryings;
     glm::mat4 clip_from_object{1.0f};
-    glm::mat3 normal_matrix{1.0f}; // world_from_object's inverse transpose
-    glm::vec3 albedo{0.8f, 0.8f, 0.8f};
-    glm::vec3 ambient{0, 0, 0}; // radiance of ambient light
+    glm::mat3 normal_matrix{1.0f};      // world_from_object's inverse transpose
+    glm::vec3 albedo{0.8f, 0.8f, 0.8f}; // Kd, linear
+    glm::vec3 ambient{0, 0, 0};         // ambient radiance
     std::vector<DirectionalLightUniform> lights;
+    std::vector<PointLightUniform> point_lights;
+    glm::mat4 world_from_object{1.0f}; // for point lights
+    SurfaceMaps maps{};
 
     raster::ShadedVertex<Varyings> vertex(const raster::VertexAttributes& in) const {
-        return {clip_from_object * glm::vec4(in.position, 1.0f),
-                {normal_matrix * in.normal, in.color}};
+        return shade_surface_vertex(in, clip_from_object, world_from_object, normal_matrix);
     }
-    glm::vec4 fragment(const raster::Fragment<Varyings>& f) const {
-        const float length = glm::length(f.varyings.normal);
-        glm::vec3 n = length > 0 ? f.varyings.normal / length : glm::vec3(0);
-        if (!f.front_facing) n = -n;
-        glm::vec3 light = ambient;
+    std::optional<glm::vec4> fragment(const raster::Fragment<Varyings>& f) const {
+        const Varyings& v = f.varyings;
+        const std::optional<SurfaceColor> surface =
+            shade_surface(maps, albedo, v.color, f, v.uv, surface_uv_component);
+        if (!surface) return std::nullopt;
+        const glm::vec3 n = facing_normal(v.normal, f.front_facing);
+        // Light reaching the surface, ambient included when the albedo reflects it (no Ka).
+        glm::vec3 light = maps.ambient_reflectance ? glm::vec3(0) : ambient;
         for (const DirectionalLightUniform& l : lights)
             light += std::max(0.0f, glm::dot(n, l.to_light)) * l.radiance;
-        return {albedo * f.varyings.color * light, 1.0f};
+        for (const PointLightUniform& l : point_lights) {
+            const glm::vec3 offset = l.position - v.world_position;
+            const float d2 = glm::dot(offset, offset);
+            if (!(d2 > 0.0f)) continue;
+            light += std::max(0.0f, glm::dot(n, offset / std::sqrt(d2))) * (l.intensity / d2);
+        }
+        glm::vec3 color = surface->albedo * light;
+        if (maps.ambient_reflectance) color += surface->ambient_reflectance * ambient;
+        return glm::vec4(color, 1.0f);
     }
 };
 

@@ -1,29 +1,37 @@
 #pragma once
 // Normals: the unit world-space normal as colour, (n + 1) / 2 — a debug view and a material.
+// It keeps the material's cut-out (surface.hpp's alpha test) so holes stay holes, but ignores
+// its colours.
 
-#include <glm/geometric.hpp>
+#include <optional>
+
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
 #include "brougham/raster/shader.hpp"
+#include "brougham/shaders/lit_varyings.hpp"
+#include "brougham/shaders/surface.hpp"
 
 namespace brougham {
 
 struct NormalsShader {
     struct Varyings {
         glm::vec3 normal; // world space, not unit length
+        glm::vec2 uv;
     };
     glm::mat4 clip_from_object{1.0f};
     glm::mat3 normal_matrix{1.0f};
+    SurfaceMaps maps{};
 
     raster::ShadedVertex<Varyings> vertex(const raster::VertexAttributes& in) const {
-        return {clip_from_object * glm::vec4(in.position, 1.0f), {normal_matrix * in.normal}};
+        return {clip_from_object * glm::vec4(in.position, 1.0f),
+                {normal_matrix * in.normal, in.uv}};
     }
-    glm::vec4 fragment(const raster::Fragment<Varyings>& f) const {
-        const float length = glm::length(f.varyings.normal);
-        glm::vec3 n = length > 0 ? f.varyings.normal / length : glm::vec3(0);
-        if (!f.front_facing) n = -n;
-        return {0.5f * n + 0.5f, 1.0f};
+    std::optional<glm::vec4> fragment(const raster::Fragment<Varyings>& f) const {
+        if (maps.alpha_tested() &&
+            !shade_surface(maps, glm::vec3(1), glm::vec3(1), f, f.varyings.uv, 3))
+            return std::nullopt;
+        return glm::vec4(0.5f * facing_normal(f.varyings.normal, f.front_facing) + 0.5f, 1.0f);
     }
 };
 

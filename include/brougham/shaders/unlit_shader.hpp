@@ -1,24 +1,34 @@
 #pragma once
-// Unlit: the material colour times the vertex colour, no lighting.
+// Unlit: the material colour times the vertex colour (times the colour texture), no lighting.
+// Maps and alpha test as in surface.hpp.
+
+#include <optional>
 
 #include <glm/mat4x4.hpp>
 
 #include "brougham/raster/shader.hpp"
+#include "brougham/shaders/lit_varyings.hpp"
+#include "brougham/shaders/surface.hpp"
 
 namespace brougham {
 
 struct UnlitShader {
     struct Varyings {
         glm::vec3 color;
+        glm::vec2 uv;
     };
     glm::mat4 clip_from_object{1.0f};
     glm::vec3 color{1, 1, 1}; // linear RGB
+    SurfaceMaps maps{};
 
     raster::ShadedVertex<Varyings> vertex(const raster::VertexAttributes& in) const {
-        return {clip_from_object * glm::vec4(in.position, 1.0f), {in.color}};
+        return {clip_from_object * glm::vec4(in.position, 1.0f), {in.color, in.uv}};
     }
-    glm::vec4 fragment(const raster::Fragment<Varyings>& f) const {
-        return {color * f.varyings.color, 1.0f};
+    std::optional<glm::vec4> fragment(const raster::Fragment<Varyings>& f) const {
+        const std::optional<SurfaceColor> surface =
+            shade_surface(maps, color, f.varyings.color, f, f.varyings.uv, 3);
+        if (!surface) return std::nullopt;
+        return glm::vec4(surface->albedo, 1.0f);
     }
 };
 

@@ -1,0 +1,80 @@
+#pragma once
+// Lights as the shaders see them, in world space and linear RGB.
+//
+// - directional: parallel light travelling along `direction`; radiance = colour · intensity.
+// - point: light from `position` with inverse-square falloff; at distance d the radiance is
+//   colour · intensity / d² (a point exactly at the light receives nothing).
+// - ambient: colour · intensity from every direction, summed over the scene's ambient lights;
+//   a surface reflects it by its ambient reflectance (the MTL's Ka, else its albedo). No
+//   ambient unless the scene asks for one.
+// Lambert's term is albedo · max(0, n·l) · radiance, with no 1/π (DESIGN, issue 7).
+
+#include <cmath>
+#include <span>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include "brougham/scene.hpp"
+
+namespace brougham {
+
+struct DirectionalLightUniform {
+    glm::vec3 to_light{0, 1, 0}; // unit vector toward the light (minus the travel direction)
+    glm::vec3 radiance{1, 1, 1}; // colour · intensity
+};
+
+struct PointLightUniform {
+    glm::vec3 position{0, 0, 0};  // world space
+    glm::vec3 intensity{1, 1, 1}; // colour · intensity: the radiance at distance 1
+};
+
+struct LightUniforms {
+    glm::vec3 ambient{0, 0, 0}; // summed ambient radiance
+    std::vector<DirectionalLightUniform> directional;
+    std::vector<PointLightUniform> point;
+};
+
+// The light arriving at a world-space point from one light: unit direction toward it and its
+// radiance there.
+struct IncidentLight {
+    glm::vec3 to_light;
+    glm::vec3 radiance;
+};
+
+// Calls f(IncidentLight) for every directional and point light at `world_position`, in a fixed
+// order (directional lights first, each kind in scene order).
+template <class F>
+void for_each_light(const LightUniforms& lights, const glm::vec3& world_position, F&& f) {
+    for (const DirectionalLightUniform& l : lights.directional)
+        f(IncidentLight{l.to_light, l.radiance});
+    for (const PointLightUniform& l : lights.point) {
+        const glm::vec3 offset = l.position - world_position;
+        const float d2 = glm::dot(offset, offset);
+        if (!(d2 > 0.0f)) continue;
+        f(IncidentLight{offset / std::sqrt(d2), l.intensity / d2});
+    }
+}
+
+// The scene's lights as uniforms.
+inline LightUniforms light_uniforms(std::span<const Light> lights) {
+    LightUniforms out;
+    for (const Light& light : lights) {
+        const glm::vec3 radiance = light.color * light.intensity;
+        switch (light.type) {
+        case LightType::ambient:
+            out.ambient += radiance;
+            break;
+        case LightType::directional:
+            out.directional.push_back({-glm::normalize(light.direction), radiance});
+            break;
+        case LightType::point:
+            out.point.push_back({light.position, radiance});
+            break;
+        }
+    }
+    return out;
+}
+
+} // namespace brougham
