@@ -53,7 +53,7 @@ MaterialOverride read_material(const TableReader& object, const std::filesystem:
     table->allow_only({"shading", "color", "texture", "specular", "shininess"});
     material.shading = table->choice<Shading>("shading", {{"unlit", Shading::unlit},
                                                           {"lambert", Shading::lambert},
-                                                          {"blinn_phong", Shading::blinn_phong},
+                                                          {"blinn-phong", Shading::blinn_phong},
                                                           {"normals", Shading::normals}});
     material.color = table->color("color");
     material.texture = scene_path(*table, "texture", folder);

@@ -107,7 +107,7 @@ orientation = { axis = [0.0, 1.0, 0.0], angle = 30.0 }
 scale = [1, 2, 3]
 fit = true
 normals = "smooth"
-material = { shading = "blinn_phong", color = [0.8, 0.7, 0.6], specular = [0.5, 0.5, 0.5], shininess = 32 }
+material = { shading = "blinn-phong", color = [0.8, 0.7, 0.6], specular = [0.5, 0.5, 0.5], shininess = 32 }
 cull = "none"
 )");
     EXPECT_EQ(scene.image.width, 960);
