@@ -220,12 +220,16 @@ void write_scene(std::ostringstream& out, const SceneCheck& s) {
     for (const GoldenComparison& g : s.comparisons) {
         out << "<div class=\"comparison\"><p class=\"reason\">" << badge(g.result.verdict)
             << escaped(describe_comparison(g, s.thresholds)) << "</p><div class=\"images\">"
-            << image_figure(g.new_png, "new", "new", "render · hover to see the golden")
+            << image_figure(g.new_png, "new", "new",
+                            g.golden_png.empty() ? "render" : "render · hover to see the golden")
             << image_figure(g.golden_png, "golden", "golden",
-                            escaped(g.golden.filename().string()) + " · hover to see the new")
+                            escaped(g.golden.filename().string()) +
+                                (g.golden_png.empty() ? "" : " · hover to see the new"))
             << image_figure(g.diff_png, "diff", "diff",
-                            "heatmap: black where equal, bright at ≥ hard_fail (" +
-                                number(s.thresholds.hard_fail) + ")")
+                            g.diff_png.empty()
+                                ? std::string("nothing to compare")
+                                : "heatmap: black where equal, bright at ≥ hard_fail (" +
+                                      number(s.thresholds.hard_fail) + ")")
             << "</div>";
         write_stats(out, g, s.thresholds, s.custom_thresholds);
         out << "</div>";
