@@ -51,9 +51,11 @@ MaterialOverride read_material(const TableReader& object, const std::filesystem:
         object.subtable("material", "a table { shading, color, texture, specular, shininess }");
     if (!table) return material;
     table->allow_only({"shading", "color", "texture", "specular", "shininess"});
+    // "blinn-phong" is issue 7's spelling, "blinn_phong" the enum's: both are in use.
     material.shading = table->choice<Shading>("shading", {{"unlit", Shading::unlit},
                                                           {"lambert", Shading::lambert},
                                                           {"blinn-phong", Shading::blinn_phong},
+                                                          {"blinn_phong", Shading::blinn_phong},
                                                           {"normals", Shading::normals}});
     material.color = table->color("color");
     material.texture = scene_path(*table, "texture", folder);

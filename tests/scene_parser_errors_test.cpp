@@ -147,7 +147,7 @@ const MalformedScene malformed_scenes[] = {
      "flat, smooth)"},
     {"UnknownShading", CAMERA OBJECT "material = { shading = \"phong\" }\n",
      "scene.toml:6:24: object.0.material.shading: unknown value 'phong' (expected one of: unlit, "
-     "lambert, blinn-phong, normals)"},
+     "lambert, blinn-phong, blinn_phong, normals)"},
     {"UnknownLightType", CAMERA OBJECT "[[light]]\ntype = \"spot\"\n",
      "scene.toml:7:8: light.0.type: unknown value 'spot' (expected one of: directional, point, "
      "ambient)"},
