@@ -208,7 +208,17 @@ std::string overdraw_picture(const Framebuffer& fb) {
     if (!report.ok()) {
         std::string want;
         for (const std::string& row : picture) want += "    " + row + "\n";
-        report.note("  expected:\n" + want + "  got (overdraw):\n" + overdraw_picture(fb));
+        std::string ids;
+        for (int y = 0; y < fb.height(); ++y) {
+            ids += "    ";
+            for (int x = 0; x < fb.width(); ++x) {
+                const std::uint32_t id = fb.object_ids()[fb.sample_index(x, y, 0)];
+                ids += id == 0 ? '.' : id > 9 ? '#' : char('0' + id);
+            }
+            ids += "\n";
+        }
+        report.note("  expected:\n" + want + "  got (object ids):\n" + ids + "  got (overdraw):\n" +
+                    overdraw_picture(fb));
     }
     return report.result();
 }

@@ -3,8 +3,8 @@
 // independent coverage oracle, and reports that list offending samples as MISSING /
 // OVERLAPPING / WRONG DATA with their coordinates (after Scotty3D's rasterizer tests).
 //
-// Every test is typed over `RasterizerTypes`: when the tiled rasterizer exists, adding it to
-// that list runs every raster test on it too (same draw(mesh, shader, settings, fb, stats)).
+// Every test is typed over `RasterizerTypes`, so each case runs on every rasterizer in that
+// list (they share draw(mesh, shader, settings, fb, stats)); a new one is one more entry.
 //
 // Window space is the contract's (DESIGN.md §1): x right, y down, pixel (i, j) covers
 // [i, i+1) × [j, j+1) and its sample is the centre (i + 0.5, j + 0.5).
@@ -27,11 +27,13 @@
 #include "brougham/raster/draw_stats.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"
 #include "brougham/raster/shader.hpp"
+#include "brougham/raster/tiled_rasterizer.hpp"
 
 namespace brougham::raster_test {
 
-// The rasterizers every Raster* test runs on. Add TiledRasterizer here when it exists.
-using RasterizerTypes = ::testing::Types<raster::ReferenceRasterizer>;
+// The rasterizers every Raster* test runs on: the reference (the oracle) and the tiled one,
+// which must draw the same.
+using RasterizerTypes = ::testing::Types<raster::ReferenceRasterizer, raster::TiledRasterizer>;
 
 // ---- Drawing ------------------------------------------------------------------------------
 
