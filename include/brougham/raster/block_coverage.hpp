@@ -61,8 +61,8 @@ struct TriangleEdges {
     }
 
     // Bit (y − y0)·8 + (x − x0) set when the centre of pixel (x, y) of the block at (x0, y0) is
-    // inside; `width` and `height` (1..8) clip the block. Each row is evaluated as 8 lanes of
-    // E_row + i·step_x: fixed width, integer only, so the compiler may vectorize it.
+    // inside; `width` and `height` (1..8) clip the block. Each row is evaluated as lanes of
+    // E_row + i·step_x: integer only, so any evaluation order gives the same bits.
     std::uint64_t coverage_1x(int x0, int y0, int width, int height) const {
         const std::int64_t sx0 = std::int64_t(x0) * subpixel_scale + half_pixel;
         const std::int64_t sy0 = std::int64_t(y0) * subpixel_scale + half_pixel;
@@ -72,16 +72,16 @@ struct TriangleEdges {
             step_x[k] = edges[k].step_x();
             step_y[k] = edges[k].step_y();
         }
-        const std::uint32_t lane_mask = (1u << width) - 1;
         std::uint64_t mask = 0;
         for (int y = 0; y < height; ++y) {
             std::uint32_t bits = 0;
-            for (int i = 0; i < coverage_block; ++i) {
+            // Only the block's own columns: most blocks of small triangles are 1–3 pixels wide.
+            for (int i = 0; i < width; ++i) {
                 const bool in = (row[0] + i * step_x[0] >= 0) & (row[1] + i * step_x[1] >= 0) &
                                 (row[2] + i * step_x[2] >= 0);
                 bits |= std::uint32_t(in) << i;
             }
-            mask |= std::uint64_t(bits & lane_mask) << (8 * y);
+            mask |= std::uint64_t(bits) << (8 * y);
             for (int k = 0; k < 3; ++k) row[k] += step_y[k];
         }
         return mask;

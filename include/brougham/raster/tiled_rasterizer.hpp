@@ -47,7 +47,7 @@ public:
     static constexpr std::size_t triangles_per_range = 4096;
     static constexpr std::size_t vertices_per_chunk = 4096;
     static constexpr int block_size = coverage_block;   // pixels per side of a coverage block
-    static constexpr std::size_t ranges_per_batch = 64; // 262,144 triangles per batch
+    static constexpr std::size_t ranges_per_batch = 16; // 65,536 triangles (~30 MB) per batch
 
     // threads ≤ 0: the hardware thread count.
     explicit TiledRasterizer(int threads = 0)
