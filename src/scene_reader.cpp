@@ -240,17 +240,35 @@ std::optional<double> TableReader::non_negative(std::string_view name) const {
     return value;
 }
 
+namespace {
+
+// "object.keyframe" for "object.0.keyframe": TOML headers name arrays without indices.
+std::string without_indices(std::string_view key) {
+    std::string dotted;
+    for (std::size_t start = 0; start <= key.size();) {
+        const std::size_t dot = std::min(key.find('.', start), key.size());
+        const std::string_view segment = key.substr(start, dot - start);
+        if (segment.find_first_not_of("0123456789") != std::string_view::npos) {
+            if (!dotted.empty()) dotted += '.';
+            dotted += segment;
+        }
+        start = dot + 1;
+    }
+    return dotted;
+}
+
+} // namespace
+
 std::vector<TableReader> TableReader::tables(std::string_view name) const {
     std::vector<TableReader> tables;
     const toml::node* node = find(name);
     if (!node) return tables;
-    const std::string header = "[[" + std::string(name) + "]]";
+    const std::string dotted = without_indices(key(name));
+    const std::string header = "[[" + dotted + "]]";
     const toml::array* array = node->as_array();
     if (!array)
-        fail(name,
-             "expected " + header + " tables (got " + toml_type_name(*node) +
-                 (node->is_table() ? "; write " + header + ", not [" + std::string(name) + "])"
-                                   : ")"));
+        fail(name, "expected " + header + " tables (got " + toml_type_name(*node) +
+                       (node->is_table() ? "; write " + header + ", not [" + dotted + "])" : ")"));
     for (std::size_t i = 0; i < array->size(); ++i) {
         const toml::node& element = *array->get(i);
         const std::string element_key = key(name) + "." + std::to_string(i);

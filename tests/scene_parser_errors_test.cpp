@@ -182,6 +182,14 @@ const MalformedScene malformed_scenes[] = {
     {"TestFrameBeyondAnimation",
      CAMERA OBJECT "[animation]\nframes = 10\n[test]\nframes = [0, 10]\n",
      "scene.toml:9:14: test.frames: frame 10 is outside the animation (0 to 9)"},
+    {"UnknownKeyInKeyframe", CAMERA OBJECT "[[object.keyframe]]\ntime = 0\nangle = 3\n",
+     "scene.toml:8:1: unknown key 'angle' in [[object.keyframe]] (known keys: time, position, "
+     "orientation, scale)"},
+    {"SpinWithoutAxis", CAMERA OBJECT "spin = { degrees_per_second = 90 }\n",
+     "scene.toml:6:8: object.0.spin: missing required key 'axis'"},
+    {"LightAsSingleTable", CAMERA OBJECT "[light]\nintensity = 1\n",
+     "scene.toml:6:1: light: expected [[light]] tables (got a table; write [[light]], not "
+     "[light])"},
     {"ZeroFps", CAMERA OBJECT "[animation]\nfps = 0\n",
      "scene.toml:7:7: animation.fps: must be > 0 (got 0)"},
 };
