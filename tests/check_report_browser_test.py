@@ -30,6 +30,22 @@ window.addEventListener('load', function () {
     severities: scenes.map(function (s) { return +s.dataset.severity; }),
     title: document.title
   };
+  // Hovering the new image shows the golden in its place, and leaving restores it.
+  var first = document.querySelector('img.new'), golden = first.parentNode.parentNode
+      .querySelector('img.golden');
+  var own = first.src;
+  first.dispatchEvent(new MouseEvent('mouseenter'));
+  verdict.hover_flips = first.src === golden.src && own !== golden.src;
+  first.dispatchEvent(new MouseEvent('mouseleave'));
+  verdict.hover_restores = first.src === own;
+  // The filter box hides scenes that do not match.
+  var filter = document.getElementById('filter');
+  filter.value = 'unchanged';
+  filter.dispatchEvent(new Event('input'));
+  verdict.shown_by_filter = scenes.filter(function (s) { return !s.classList.contains('hidden'); })
+      .map(function (s) { return s.dataset.name; });
+  filter.value = '';
+  filter.dispatchEvent(new Event('input'));
   var out = document.createElement('pre');
   out.id = 'probe-verdict';
   out.textContent = JSON.stringify(verdict);
@@ -145,7 +161,12 @@ def main():
         fail("the two failing scenes do not come first: %s" % verdict["names"])
     if verdict["names"][-1] != "a_unchanged" or severities[-1] != 0:
         fail("the passing scene is not last: %s" % verdict["names"])
-    print("PASS: %d images decoded, failures first" % verdict["images"])
+    if not (verdict["hover_flips"] and verdict["hover_restores"]):
+        fail("hovering the new image does not flip to the golden and back: %s" % verdict)
+    if verdict["shown_by_filter"] != ["a_unchanged"]:
+        fail("the filter box shows %s for 'unchanged'" % verdict["shown_by_filter"])
+    print("PASS: %d images decoded, failures first, hover flips, filter filters"
+          % verdict["images"])
     return 0
 
 

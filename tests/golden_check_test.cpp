@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "brougham/check_report.hpp"
+#include "brougham/image_io.hpp"
 
 using namespace brougham;
 namespace fs = std::filesystem;
@@ -156,6 +157,23 @@ TEST(CheckCommand, AChangedSceneFailsAndLeavesTheNewImageADiffAndAReportNamingIt
     EXPECT_EQ(run_brougham(f.dir, "check " + f.args()).exit_code, 0);
     EXPECT_FALSE(fs::exists(f.report / "recoloured.new.png"));
     EXPECT_FALSE(fs::exists(f.report / "recoloured.diff.png"));
+}
+
+TEST(CheckCommand, AnExrGoldenIsComparedToo) {
+    CheckFixture f({}, {"kept"});
+    ProcessResult run = run_brougham(f.dir, "render " + quoted(f.scenes / "kept.toml") + " -o " +
+                                                quoted(f.golden / "kept.exr"));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    run = run_brougham(f.dir, "check " + f.args());
+    EXPECT_EQ(run.exit_code, 0) << run.out;
+    EXPECT_EQ(count_lines_starting(run.out, "PASS  kept: identical"), 2) << run.out;
+    write_scene(f.scenes / "kept.toml", true);
+    run = run_brougham(f.dir, "check " + f.args());
+    EXPECT_EQ(run.exit_code, 2) << run.out;
+    EXPECT_EQ(count_lines_starting(run.out, "FAILURE  kept:"), 2) << run.out;
+    for (const char* left : {"kept.new.png", "kept.diff.png", "kept.new.exr", "kept.exr-diff.png"})
+        EXPECT_TRUE(fs::exists(f.report / left)) << left;
+    EXPECT_EQ(read_image(f.report / "kept.new.exr").find_channel("Z") >= 0, true);
 }
 
 TEST(CheckCommand, AMissingGoldenIsAFailure) {
