@@ -1,13 +1,18 @@
 // `brougham render SCENE.toml [-o OUT] ...`: parse, load, draw, resolve, write.
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <sstream>
 
+#include <unistd.h>
+
+#include "brougham/animation.hpp"
 #include "brougham/debug_views.hpp"
+#include "brougham/frame_sequence.hpp"
 #include "brougham/image_io.hpp"
 #include "brougham/mesh_cache.hpp"
 #include "brougham/resolve.hpp"
@@ -28,6 +33,9 @@ struct RenderOptions {
     View view = View::shaded;
     RasterizerKind rasterizer = RasterizerKind::tiled;
     std::vector<std::string> overrides;
+    std::string frames; // "A:B", empty: all of the scene's frames
+    std::string shard;  // "i/n", empty: every frame
+    bool resume = false;
     bool strict = false;
     bool stats = false;
 };
@@ -86,6 +94,53 @@ void print_stats_json(const RenderOptions& options, const Scene& scene, int thre
     std::cout << out.str() << std::endl;
 }
 
+// Set by SIGINT: the frame loop stops after the frame being written, so every frame on disk
+// is whole. (A signal handler can only reach a global; this is the command line's only one.)
+volatile std::sig_atomic_t interrupted = 0;
+extern "C" void on_interrupt(int) {
+    interrupted = 1;
+}
+
+// "frame 12/60 [#####     ]" on a terminal; nothing when stderr is not one.
+class ProgressBar {
+public:
+    explicit ProgressBar(std::size_t total)
+        : total_(total)
+        , enabled_(total > 1 && isatty(2)) {}
+    void update(std::size_t done) const {
+        if (!enabled_) return;
+        const std::size_t width = 30, filled = done * width / total_;
+        std::fprintf(stderr, "\rframe %zu/%zu [%s%s]", done, total_,
+                     std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str());
+        if (done == total_) std::fputc('\n', stderr);
+    }
+
+private:
+    std::size_t total_;
+    bool enabled_;
+};
+
+// Writes one rendered frame in the requested view.
+WriteSummary write_view(View view, const Framebuffer& fb, const Image& image,
+                        const std::filesystem::path& output) {
+    const bool png = output.extension() == ".png" || output.extension() == ".PNG";
+    switch (view) {
+    case View::shaded:
+        return write_image(image, output);
+    case View::overdraw:
+        write_png_gray8(overdraw_view(fb), fb.width(), fb.height(), output);
+        return {};
+    case View::depth:
+        return write_png_rgb8(depth_view(image), fb.width(), fb.height(), output,
+                              PixelEncoding::raw);
+    case View::normals:
+        if (png)
+            return write_png_rgb8(image.color, fb.width(), fb.height(), output, PixelEncoding::raw);
+        return write_image(image, output);
+    }
+    return {};
+}
+
 int run_render(const RenderOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     std::map<std::string, double> ms;
@@ -96,14 +151,33 @@ int run_render(const RenderOptions& options) {
     if (options.width) scene.image.width = options.width;
     if (options.height) scene.image.height = options.height;
 
-    const std::filesystem::path output =
-        options.output.empty() ? std::filesystem::path(options.scene.stem().string() + ".png")
-                               : options.output;
-    if (!is_writable_image_path(output))
+    // Which frames, and where each goes.
+    const FrameRange range = options.frames.empty()
+                                 ? FrameRange{0, scene.animation ? frame_count(scene) - 1 : 0}
+                                 : parse_frame_range(options.frames, frame_count(scene));
+    const std::vector<int> frames =
+        frames_to_render(range, options.shard.empty() ? Shard{} : parse_shard(options.shard));
+    const bool sequence = range.last > range.first || !options.shard.empty();
+    const std::string stem = options.scene.stem().string();
+    const std::string pattern = !options.output.empty() ? options.output.string()
+                                : sequence              ? stem + ".%04d.png"
+                                                        : stem + ".png";
+    if (sequence && !is_frame_pattern(pattern))
+        throw Error("-o " + pattern + ": " + std::to_string(range.last - range.first + 1) +
+                    " frames need a frame-number pattern, e.g. out/frame_%04d.png");
+    const std::filesystem::path first_output =
+        sequence ? frame_path(pattern, range.first) : std::filesystem::path(pattern);
+    if (!is_writable_image_path(first_output))
         throw Error(
-            "-o " + output.string() +
+            "-o " + pattern +
             ": unknown image format (use .png, .exr, .tif, .hdr, .jpg, .bmp, .tga or .ppm)");
-    check_output_is_not_an_input(output, scene);
+    const std::filesystem::path folder = first_output.parent_path();
+    std::error_code folder_error;
+    if (!folder.empty() && !std::filesystem::is_directory(folder, folder_error))
+        throw Error("-o " + pattern + ": the folder '" + folder.string() +
+                    "' does not exist (create it first)");
+    for (const int frame : frames)
+        check_output_is_not_an_input(sequence ? frame_path(pattern, frame) : first_output, scene);
 
     MeshCache cache;
     const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
@@ -116,45 +190,51 @@ int run_render(const RenderOptions& options) {
     if (options.view == View::normals) settings.shading = ShadingOverride::normals;
     Framebuffer fb = make_framebuffer(scene);
     raster::DrawStats stats;
-    auto phase = std::chrono::steady_clock::now();
-    render_scene(scene, assets, settings, fb, stats);
-    ms["draw"] = ms_since(phase);
-
-    phase = std::chrono::steady_clock::now();
-    Image image = resolve_framebuffer(fb, scene.camera);
-    image.exposure = scene.image.exposure;
-    image.scene_path = scene.file.string();
-    ms["resolve"] = ms_since(phase);
-
-    phase = std::chrono::steady_clock::now();
     WriteSummary written;
-    const bool png = output.extension() == ".png" || output.extension() == ".PNG";
-    switch (options.view) {
-    case View::shaded:
-        written = write_image(image, output);
-        break;
-    case View::overdraw:
-        write_png_gray8(overdraw_view(fb), fb.width(), fb.height(), output);
-        break;
-    case View::depth:
-        written =
-            write_png_rgb8(depth_view(image), fb.width(), fb.height(), output, PixelEncoding::raw);
-        break;
-    case View::normals:
-        if (png)
-            written =
-                write_png_rgb8(image.color, fb.width(), fb.height(), output, PixelEncoding::raw);
-        else
-            written = write_image(image, output);
-        break;
+    ms["draw"] = ms["resolve"] = ms["write"] = 0;
+
+    interrupted = 0;
+    const auto previous_handler = std::signal(SIGINT, on_interrupt);
+    const ProgressBar progress(frames.size());
+    std::size_t done = 0, skipped = 0;
+    for (const int frame : frames) {
+        if (interrupted) break;
+        const std::filesystem::path output = sequence ? frame_path(pattern, frame) : first_output;
+        std::error_code ec;
+        if (options.resume && std::filesystem::exists(output, ec)) {
+            ++skipped;
+            progress.update(++done);
+            continue;
+        }
+        auto phase = std::chrono::steady_clock::now();
+        const Scene posed = scene_at_frame(scene, frame);
+        render_scene(posed, assets, settings, fb, stats);
+        ms["draw"] += ms_since(phase);
+
+        phase = std::chrono::steady_clock::now();
+        Image image = resolve_framebuffer(fb, posed.camera);
+        image.exposure = scene.image.exposure;
+        image.scene_path = scene.file.string();
+        ms["resolve"] += ms_since(phase);
+
+        phase = std::chrono::steady_clock::now();
+        const WriteSummary frame_written = write_view(options.view, fb, image, output);
+        written.nan_components += frame_written.nan_components;
+        ms["write"] += ms_since(phase);
+        progress.update(++done);
     }
-    ms["write"] = ms_since(phase);
+    std::signal(SIGINT, previous_handler);
     ms["total"] = ms_since(start);
     if (options.stats) {
         const int threads = options.rasterizer == RasterizerKind::reference
                                 ? 1
                                 : rasterizer_thread_count(options.threads);
         print_stats_json(options, scene, threads, stats, written.nan_components, ms);
+    }
+    if (interrupted) {
+        print_error("interrupted after " + std::to_string(done - skipped) +
+                    " frame(s); every frame written is complete");
+        return 130;
     }
     return 0;
 }
@@ -187,6 +267,12 @@ Subcommand add_render_command(CLI::App& app) {
         ->transform(CLI::CheckedTransformer(rasterizers, CLI::ignore_case));
     sub->add_option("--set", options->overrides,
                     "Override a scene value: key.path=value (TOML value), e.g. camera.fov_y=30");
+    sub->add_option("--frames", options->frames,
+                    "Inclusive range of animation frames A:B (default: all); -o then needs a "
+                    "pattern such as out/frame_%04d.png");
+    sub->add_option("--shard", options->shard,
+                    "Render every n-th frame of the range starting at the i-th: i/n");
+    sub->add_flag("--resume", options->resume, "Skip frames whose output file already exists");
     sub->add_flag("--strict", options->strict, "Treat warnings as errors");
     sub->add_flag("--stats", options->stats, "Print one JSON line of counts and timings");
     return {sub, [options] { return run_render(*options); }};

@@ -1,0 +1,119 @@
+// `brougham render` as a process: outputs, frames, shards, resume, errors and exit codes.
+
+#include <gtest/gtest.h>
+
+#include "support/cli_process.hpp"
+
+using namespace brougham::testing_support;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string cube = std::string(BROUGHAM_SOURCE_DIR) + "/scenes/meshes/cube.obj";
+
+std::string spinning_cube_scene(int frames) {
+    return "[image]\nwidth = 96\nheight = 64\n[camera]\nposition = [0, 1, 4]\nlook_at = [0, 0, 0]\n"
+           "[animation]\nfps = 12\nframes = " +
+           std::to_string(frames) +
+           "\n[[light]]\ntype = \"directional\"\ndirection = [-0.3, -1, -0.5]\n"
+           "[[object]]\nmesh = \"" +
+           cube + "\"\nspin = { axis = [0, 1, 0], degrees_per_second = 120 }\n";
+}
+
+} // namespace
+
+TEST(RenderCommand, WritesSceneStemPngInTheCurrentFolderByDefault) {
+    TempDir dir;
+    write_file(dir.path / "cube.toml", spinning_cube_scene(1));
+    const ProcessResult run = run_brougham(dir, "render cube.toml");
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_TRUE(fs::exists(dir.path / "cube.png"));
+}
+
+TEST(RenderCommand, ShardsTogetherGiveExactlyTheUnshardedFrames) {
+    TempDir dir;
+    write_file(dir.path / "spin.toml", spinning_cube_scene(7));
+    fs::create_directories(dir.path / "all");
+    fs::create_directories(dir.path / "sharded");
+    ASSERT_EQ(run_brougham(dir, "render spin.toml --frames 0:6 -o all/f_%02d.png").exit_code, 0);
+    for (int i = 0; i < 3; ++i)
+        ASSERT_EQ(run_brougham(dir, "render spin.toml --frames 0:6 --shard " + std::to_string(i) +
+                                        "/3 -o sharded/f_%02d.png")
+                      .exit_code,
+                  0);
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(dir.path / "all")) {
+        const fs::path twin = dir.path / "sharded" / entry.path().filename();
+        ASSERT_TRUE(fs::exists(twin)) << twin;
+        EXPECT_EQ(read_file(entry.path()), read_file(twin)) << entry.path().filename();
+        ++count;
+    }
+    EXPECT_EQ(count, 7);
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path / "sharded"), {}), 7);
+}
+
+TEST(RenderCommand, ResumeSkipsFramesAlreadyOnDisk) {
+    TempDir dir;
+    write_file(dir.path / "spin.toml", spinning_cube_scene(3));
+    fs::create_directories(dir.path / "out");
+    write_file(dir.path / "out" / "f_1.png", "keep me");
+    ASSERT_EQ(run_brougham(dir, "render spin.toml -o out/f_%d.png --resume").exit_code, 0);
+    EXPECT_EQ(read_file(dir.path / "out" / "f_1.png"), "keep me");
+    EXPECT_TRUE(fs::exists(dir.path / "out" / "f_0.png"));
+    EXPECT_TRUE(fs::exists(dir.path / "out" / "f_2.png"));
+}
+
+TEST(RenderCommand, AFullSpinReturnsToTheFirstFrame) {
+    TempDir dir;
+    // 120°/s at 12 fps: frame 36 is one whole turn after frame 0.
+    write_file(dir.path / "spin.toml", spinning_cube_scene(37));
+    fs::create_directories(dir.path / "out");
+    ASSERT_EQ(
+        run_brougham(dir, "render spin.toml --frames 0:36 --shard 0/36 -o out/f_%d.png").exit_code,
+        0);
+    EXPECT_EQ(read_file(dir.path / "out" / "f_0.png"), read_file(dir.path / "out" / "f_36.png"));
+}
+
+TEST(RenderCommand, BadArgumentsAreErrorsThatWriteNothing) {
+    TempDir dir;
+    write_file(dir.path / "spin.toml", spinning_cube_scene(5));
+    write_file(dir.path / "scene.png", spinning_cube_scene(5)); // a scene with an image's name
+    struct Case {
+        std::string arguments, message;
+        int exit_code;
+    };
+    const Case cases[] = {
+        {"render spin.toml -o one.png", "-o one.png: 5 frames need a frame-number pattern", 1},
+        {"render spin.toml --frames 0:9 -o f_%d.png", "--frames 0:9: the scene has 5 frames", 1},
+        {"render spin.toml --shard 2/2 -o f_%d.png", "--shard 2/2: needs 0 <= i < n", 1},
+        {"render spin.toml -o missing/f_%d.png", "the folder 'missing' does not exist", 1},
+        {"render spin.toml -o f_%d.gif", "unknown image format", 1},
+        {"render scene.png -o scene.png --frames 0", "refusing to overwrite the scene file", 1},
+        {"render nope.toml", "nope.toml", 1},
+        {"render spin.toml --width 0", "", 64},
+        {"render spin.toml --view sideways", "", 64},
+        {"render", "", 64},
+    };
+    for (const Case& c : cases) {
+        const ProcessResult run = run_brougham(dir, c.arguments);
+        EXPECT_EQ(run.exit_code, c.exit_code) << c.arguments << "\n" << run.err;
+        EXPECT_NE(run.err.find(c.message), std::string::npos) << c.arguments << "\n" << run.err;
+        if (c.exit_code == 1) EXPECT_EQ(run.err.rfind("brougham: error: ", 0), 0u) << run.err;
+    }
+    // Nothing but the two scenes in the folder, unchanged.
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), {}), 2);
+    EXPECT_EQ(read_file(dir.path / "scene.png"), spinning_cube_scene(5));
+}
+
+TEST(RenderCommand, StatsIsOneJsonLineNamingTheRasterizer) {
+    TempDir dir;
+    write_file(dir.path / "cube.toml", spinning_cube_scene(1));
+    for (const std::string rasterizer : {"tiled", "reference"}) {
+        const ProcessResult run =
+            run_brougham(dir, "render cube.toml --stats --rasterizer " + rasterizer);
+        ASSERT_EQ(run.exit_code, 0) << run.err;
+        EXPECT_EQ(run.out.find("{\"rasterizer\": \"" + rasterizer + "\""), 0u) << run.out;
+        EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1);
+        EXPECT_NE(run.out.find("\"triangles_in\": 12"), std::string::npos) << run.out;
+    }
+}
