@@ -14,6 +14,7 @@ foreach(header ${public_headers})
 endforeach()
 add_library(brougham_header_check OBJECT EXCLUDE_FROM_ALL ${header_check_sources})
 target_link_libraries(brougham_header_check PRIVATE brougham_core brougham_warnings)
+target_compile_options(brougham_header_check PRIVATE -O0) # only parsing matters here
 add_test(NAME public_headers_self_contained
          COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target brougham_header_check)
 set_tests_properties(public_headers_self_contained PROPERTIES LABELS headers TIMEOUT 600)

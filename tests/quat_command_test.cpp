@@ -1,8 +1,10 @@
 // `brougham quat`, run as a user runs it: --json checked against GLM, errors and exit codes.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <initializer_list>
@@ -34,8 +36,9 @@ std::string slurp(const std::string& path) {
 }
 
 CommandRun run_quat(const std::string& args) {
-    const std::string dir = testing::TempDir();
-    const std::string out = dir + "/quat_out.txt", err = dir + "/quat_err.txt";
+    // One file pair per process: ctest runs the tests of this binary concurrently.
+    const std::string stem = testing::TempDir() + "/quat_" + std::to_string(getpid());
+    const std::string out = stem + "_out.txt", err = stem + "_err.txt";
     const std::string command = std::string("'") + BROUGHAM_EXECUTABLE + "' quat " + args + " >'" +
                                 out + "' 2>'" + err + "'";
     const int status = std::system(command.c_str());
@@ -43,6 +46,8 @@ CommandRun run_quat(const std::string& args) {
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     r.out = slurp(out);
     r.err = slurp(err);
+    std::remove(out.c_str());
+    std::remove(err.c_str());
     return r;
 }
 
