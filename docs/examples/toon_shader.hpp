@@ -20,8 +20,8 @@ namespace toon {
 struct ToonShader {
     // 1. Varyings: the floats the rasterizer interpolates (perspective-correct) for us.
     struct Varyings {
-        glm::vec3 normal;   // world space
-        glm::vec3 to_eye;   // world space, from the surface to the camera
+        glm::vec3 normal; // world space
+        glm::vec3 to_eye; // world space, from the surface to the camera
     };
 
     // 2. Uniforms: plain members, the same for every vertex and fragment of a draw.

@@ -32,7 +32,7 @@ struct BlinnPhongShader {
     glm::vec3 albedo{0.8f, 0.8f, 0.8f}; // Kd
     glm::vec3 specular{0, 0, 0};        // Ks
     float shininess = 1.0f;             // Ns (the exponent)
-    LightUniforms lights;
+    LightUniforms lights{};
     SurfaceMaps maps{};
 
     raster::ShadedVertex<Varyings> vertex(const raster::VertexAttributes& in) const {

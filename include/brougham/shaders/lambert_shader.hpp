@@ -26,8 +26,8 @@ struct LambertShader {
     glm::mat3 normal_matrix{1.0f};      // world_from_object's inverse transpose
     glm::vec3 albedo{0.8f, 0.8f, 0.8f}; // Kd, linear
     glm::vec3 ambient{0, 0, 0};         // ambient radiance
-    std::vector<DirectionalLightUniform> lights;
-    std::vector<PointLightUniform> point_lights;
+    std::vector<DirectionalLightUniform> lights{};
+    std::vector<PointLightUniform> point_lights{};
     glm::mat4 world_from_object{1.0f}; // for point lights
     SurfaceMaps maps{};
 

@@ -1,0 +1,274 @@
+// Materials: the MTL's keys, overridden by the scene key by key; per-face material ranges drawn
+// each with its own uniforms; vertex colours multiplying Kd; Ka times the scene's ambient; a
+// texture shared by several materials and objects loaded once.
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "brougham/diagnostics.hpp"
+#include "brougham/framebuffer.hpp"
+#include "brougham/image_io.hpp"
+#include "brougham/material.hpp"
+#include "brougham/mesh_cache.hpp"
+#include "brougham/scene.hpp"
+#include "brougham/scene_assets.hpp"
+#include "brougham/scene_renderer.hpp"
+#include "brougham/srgb.hpp"
+
+namespace brougham {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("brougham_material_" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+void write(const fs::path& file, const std::string& text) {
+    std::ofstream(file) << text;
+}
+
+// A 2×2 white 8-bit PNG (so textured colours equal Kd).
+void write_white_png(const fs::path& file) {
+    FloatImage image;
+    image.width = 2;
+    image.height = 2;
+    image.channels = {"R", "G", "B"};
+    image.values.assign(12, 1.0f);
+    write_float_image(image, file);
+}
+
+MeshMaterial mtl_material() {
+    MeshMaterial m;
+    m.name = "shiny";
+    m.diffuse = {0.5f, 0.25f, 0.125f};
+    m.specular = {0.3f, 0.3f, 0.3f};
+    m.ambient = {0.1f, 0.2f, 0.3f};
+    m.shininess = 50.0f;
+    m.dissolve = 0.75f;
+    return m;
+}
+
+TEST(MaterialResolve, TakesEveryMtlKeyWhenTheSceneOverridesNone) {
+    TextureCache cache;
+    Diagnostics diagnostics;
+    const MeshMaterial mtl = mtl_material();
+    const ResolvedMaterial m = resolve_material(&mtl, {}, cache, diagnostics, {}, {});
+    EXPECT_EQ(m.shading, Shading::blinn_phong); // Ks ≠ 0 and Ns > 0
+    EXPECT_EQ(m.diffuse, mtl.diffuse);
+    EXPECT_EQ(m.specular, mtl.specular);
+    EXPECT_EQ(m.shininess, 50.0f);
+    ASSERT_TRUE(m.ambient);
+    EXPECT_EQ(*m.ambient, mtl.ambient);
+    EXPECT_EQ(m.dissolve, 0.75f);
+    EXPECT_EQ(m.color_texture, nullptr);
+}
+
+TEST(MaterialResolve, SceneOverridesKeyByKeyAndLeavesTheRest) {
+    TextureCache cache;
+    Diagnostics diagnostics;
+    const MeshMaterial mtl = mtl_material();
+    MaterialOverride only_color;
+    only_color.color = glm::vec3(0.9f, 0.1f, 0.1f);
+    const ResolvedMaterial a = resolve_material(&mtl, only_color, cache, diagnostics, {}, {});
+    EXPECT_EQ(a.diffuse, glm::vec3(0.9f, 0.1f, 0.1f));
+    EXPECT_EQ(a.specular, mtl.specular);
+    EXPECT_EQ(a.shininess, 50.0f);
+    EXPECT_EQ(a.shading, Shading::blinn_phong);
+
+    MaterialOverride shading_and_gloss;
+    shading_and_gloss.shading = Shading::lambert;
+    shading_and_gloss.specular = glm::vec3(0.0f);
+    shading_and_gloss.shininess = 7.0f;
+    const ResolvedMaterial b =
+        resolve_material(&mtl, shading_and_gloss, cache, diagnostics, {}, {});
+    EXPECT_EQ(b.shading, Shading::lambert);
+    EXPECT_EQ(b.diffuse, mtl.diffuse);
+    EXPECT_EQ(b.specular, glm::vec3(0.0f));
+    EXPECT_EQ(b.shininess, 7.0f);
+}
+
+TEST(MaterialResolve, DefaultsWithoutMtlAndTheSceneTextureWinsOverMapKd) {
+    const fs::path dir = temp_dir("defaults");
+    write_white_png(dir / "scene.png");
+    write_white_png(dir / "mtl.png");
+    TextureCache cache;
+    Diagnostics diagnostics;
+    const ResolvedMaterial plain = resolve_material(nullptr, {}, cache, diagnostics, {}, {});
+    EXPECT_EQ(plain.shading, Shading::lambert);
+    EXPECT_EQ(plain.diffuse, glm::vec3(0.8f));
+    EXPECT_FALSE(plain.ambient); // the albedo reflects ambient light
+
+    MaterialOverride textured;
+    textured.texture = dir / "scene.png";
+    const ResolvedMaterial t = resolve_material(nullptr, textured, cache, diagnostics, {}, {});
+    EXPECT_EQ(t.diffuse, glm::vec3(1.0f)); // the texture as it is
+    ASSERT_NE(t.color_texture, nullptr);
+
+    MeshMaterial mtl = mtl_material();
+    mtl.diffuse_texture = dir / "mtl.png";
+    const ResolvedMaterial from_mtl = resolve_material(&mtl, {}, cache, diagnostics, {}, {});
+    const ResolvedMaterial overridden =
+        resolve_material(&mtl, textured, cache, diagnostics, {}, {});
+    EXPECT_NE(from_mtl.color_texture, nullptr);
+    EXPECT_EQ(overridden.color_texture, t.color_texture); // the scene's file, shared
+    EXPECT_NE(overridden.color_texture, from_mtl.color_texture);
+    EXPECT_EQ(cache.files_read(), 2);
+    EXPECT_TRUE(diagnostics.warnings().empty());
+}
+
+TEST(MaterialResolve, MissingMapKdWarnsNamingTheFileAndDrawsTheCheckerOnWhite) {
+    TextureCache cache;
+    Diagnostics diagnostics;
+    MeshMaterial mtl = mtl_material();
+    mtl.diffuse = {0.1f, 0.1f, 0.1f};
+    mtl.diffuse_texture = "/nonexistent/brougham/tex.png";
+    const ResolvedMaterial m =
+        resolve_material(&mtl, {}, cache, diagnostics, FileLoc{"model.obj"}, {});
+    EXPECT_EQ(m.color_texture, cache.fallback());
+    EXPECT_EQ(m.diffuse, glm::vec3(1.0f));
+    ASSERT_EQ(diagnostics.warnings().size(), 1u);
+    EXPECT_NE(diagnostics.warnings()[0].find("/nonexistent/brougham/tex.png"), std::string::npos);
+    EXPECT_NE(diagnostics.warnings()[0].find("model.obj"), std::string::npos);
+    Diagnostics strict(true);
+    TextureCache strict_cache;
+    EXPECT_THROW(resolve_material(&mtl, {}, strict_cache, strict, {}, {}), Error);
+}
+
+// Two quads side by side in one OBJ, each half with its own material (sharing one texture),
+// one drawn with vertex colours; unlit and lit through the whole scene path.
+struct RenderedScene {
+    Framebuffer fb{1, 1, 1};
+    std::vector<std::string> warnings;
+    int texture_files = 0;
+};
+
+RenderedScene render(const fs::path& dir, const std::string& scene_text) {
+    Diagnostics diagnostics;
+    const Scene scene = parse_scene_text(scene_text, dir / "scene.toml", diagnostics);
+    MeshCache meshes;
+    const SceneAssets assets = load_scene_assets(scene, meshes, diagnostics);
+    RenderedScene out;
+    out.fb = make_framebuffer(scene);
+    raster::DrawStats stats;
+    render_scene(scene, assets, RenderSettings{RasterizerKind::reference}, out.fb, stats);
+    Framebuffer tiled = make_framebuffer(scene);
+    render_scene(scene, assets, RenderSettings{RasterizerKind::tiled, 2}, tiled, stats);
+    EXPECT_EQ(tiled.colors(), out.fb.colors());
+    out.warnings = diagnostics.warnings();
+    return out;
+}
+
+const char* two_quads_obj = R"(mtllib two.mtl
+v -1 -1 0 1 0.5 0.25
+v 0 -1 0 1 0.5 0.25
+v 0 1 0 1 0.5 0.25
+v -1 1 0 1 0.5 0.25
+v 0 -1 0 1 1 1
+v 1 -1 0 1 1 1
+v 1 1 0 1 1 1
+v 0 1 0 1 1 1
+vt 0 0
+vn 0 0 1
+usemtl left
+f 1/1/1 2/1/1 3/1/1 4/1/1
+usemtl right
+f 5/1/1 6/1/1 7/1/1 8/1/1
+)";
+const char* two_mtl = R"(newmtl left
+Kd 0.5 0.5 0.5
+Ka 0.2 0.4 0.6
+map_Kd white.png
+newmtl right
+Kd 0.25 0.75 1.0
+Ka 0.5 0.5 0.5
+map_Kd white.png
+)";
+
+std::string scene_with(const std::string& material, const std::string& lights) {
+    return "[image]\nwidth = 32\nheight = 16\n[camera]\nposition = [0, 0, 5]\nlook_at = [0, 0, "
+           "0]\nprojection = \"orthographic\"\northo_height = 2.0\n" +
+           lights + "[[object]]\nmesh = \"two.obj\"\n" + material;
+}
+
+glm::vec3 pixel(const Framebuffer& fb, int x, int y) {
+    return glm::vec3(fb.colors()[fb.pixel_index(x, y)]);
+}
+
+TEST(MaterialRanges, EachRangeDrawsWithItsOwnMaterialAndVertexColoursMultiplyKd) {
+    const fs::path dir = temp_dir("ranges");
+    write(dir / "two.obj", two_quads_obj);
+    write(dir / "two.mtl", two_mtl);
+    write_white_png(dir / "white.png");
+    const RenderedScene r = render(dir, scene_with("material = { shading = \"unlit\" }\n", ""));
+    EXPECT_TRUE(r.warnings.empty());
+    // Left half: Kd (0.5) × vertex colour (1, 0.5, 0.25); right half: Kd × white.
+    EXPECT_EQ(pixel(r.fb, 10, 8), glm::vec3(0.5f, 0.25f, 0.125f));
+    EXPECT_EQ(pixel(r.fb, 21, 8), glm::vec3(0.25f, 0.75f, 1.0f));
+}
+
+TEST(MaterialRanges, KaReflectsTheScenesAmbientLight) {
+    const fs::path dir = temp_dir("ambient");
+    write(dir / "two.obj", two_quads_obj);
+    write(dir / "two.mtl", two_mtl);
+    write_white_png(dir / "white.png");
+    const RenderedScene r =
+        render(dir, scene_with("material = { shading = \"lambert\" }\n",
+                               "[[light]]\ntype = \"ambient\"\ncolor = [1.0, 0.5, 1.0]\n"
+                               "intensity = 0.5\n"));
+    // Ka × vertex colour × texture (white) × ambient (0.5, 0.25, 0.5).
+    const glm::vec3 left = pixel(r.fb, 10, 8), right = pixel(r.fb, 21, 8);
+    EXPECT_FLOAT_EQ(left.r, 0.2f * 1.0f * 0.5f);
+    EXPECT_FLOAT_EQ(left.g, 0.4f * 0.5f * 0.25f);
+    EXPECT_FLOAT_EQ(left.b, 0.6f * 0.25f * 0.5f);
+    EXPECT_FLOAT_EQ(right.r, 0.5f * 0.5f);
+    EXPECT_FLOAT_EQ(right.g, 0.5f * 0.25f);
+}
+
+TEST(MaterialRanges, ATextureSharedByMaterialsAndObjectsIsLoadedOnce) {
+    const fs::path dir = temp_dir("shared");
+    write(dir / "two.obj", two_quads_obj);
+    write(dir / "two.mtl", two_mtl);
+    write_white_png(dir / "white.png");
+    Diagnostics diagnostics;
+    const Scene scene =
+        parse_scene_text(scene_with("", "") + "[[object]]\nmesh = \"two.obj\"\nnormals = \"flat\"\n"
+                                              "material = { texture = \"white.png\" }\n",
+                         dir / "scene.toml", diagnostics);
+    MeshCache meshes;
+    const SceneAssets assets = load_scene_assets(scene, meshes, diagnostics);
+    const Texture* t = assets.objects[0].materials.by_index[0].color_texture.get();
+    ASSERT_NE(t, nullptr);
+    EXPECT_EQ(assets.objects[0].materials.by_index[1].color_texture.get(), t);
+    EXPECT_EQ(assets.objects[1].materials.by_index[0].color_texture.get(), t);
+    EXPECT_EQ(assets.objects[1].materials.by_index[1].color_texture.get(), t);
+}
+
+TEST(MaterialRanges, UnknownUsemtlAndMissingMtlWarnNamingTheObj) {
+    const fs::path dir = temp_dir("unknown");
+    write(dir / "two.obj", std::string(two_quads_obj) + "usemtl nowhere\nf 1 2 3\n");
+    write(dir / "two.mtl", two_mtl);
+    write_white_png(dir / "white.png");
+    const RenderedScene r = render(dir, scene_with("", ""));
+    bool named = false;
+    for (const std::string& w : r.warnings)
+        named = named ||
+                (w.find("two.obj") != std::string::npos && w.find("nowhere") != std::string::npos);
+    EXPECT_TRUE(named);
+
+    write(dir / "two.obj", std::string("mtllib absent.mtl\n") + (two_quads_obj + 15));
+    const RenderedScene missing = render(dir, scene_with("", ""));
+    bool mtl_named = false;
+    for (const std::string& w : missing.warnings)
+        mtl_named = mtl_named || w.find("absent.mtl") != std::string::npos;
+    EXPECT_TRUE(mtl_named);
+}
+
+} // namespace
+} // namespace brougham
