@@ -26,7 +26,8 @@ std::shared_ptr<const Texture> TextureCache::load(const std::filesystem::path& f
     } catch (const Error& error) {
         // Remember the failure first: under --strict warn() throws.
         textures_[slot] = fallback();
-        std::string message = error.message() + " (drawn as a magenta/black checker)";
+        std::string message = error.message();
+        if (!diagnostics.strict()) message += " (drawn as a magenta/black checker)";
         if (!referrer.file.empty()) message += "; named at " + referrer.to_string();
         diagnostics.warn(error.where(), message);
         return fallback();
