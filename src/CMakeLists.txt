@@ -1,6 +1,7 @@
 # brougham_core: everything but the command line. One .cpp per public header.
 file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER core_sources EXCLUDE REGEX "/cli/")
+list(FILTER core_sources EXCLUDE REGEX "/vendored/")
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/brougham/version.hpp @ONLY)
 
 add_library(brougham_core STATIC ${core_sources})
@@ -15,8 +16,21 @@ target_compile_features(brougham_core PUBLIC cxx_std_20)
 target_compile_options(brougham_core PUBLIC -ffp-contract=off)
 target_link_libraries(brougham_core
   PUBLIC glm::glm TBB::tbb
-  PRIVATE $<BUILD_INTERFACE:brougham_warnings> tinyobjloader::tinyobjloader tomlplusplus::tomlplusplus
-          PkgConfig::OIIO PkgConfig::STB)
+  PRIVATE $<BUILD_INTERFACE:brougham_warnings> PkgConfig::OIIO PkgConfig::STB)
+# BROUGHAM_VENDORED_PARSERS (the asan and fuzz presets, docs/robustness.md): compile
+# tinyobjloader and toml++ from their headers into brougham_core instead of linking Debian's
+# uninstrumented shared libraries, so sanitizers and fuzzer coverage reach inside them.
+option(BROUGHAM_VENDORED_PARSERS "Compile tinyobjloader and toml++ from their headers" OFF)
+if(BROUGHAM_VENDORED_PARSERS)
+  target_sources(brougham_core PRIVATE vendored/tinyobjloader_implementation.cpp)
+  target_compile_definitions(brougham_core PRIVATE TOML_HEADER_ONLY=1)
+  get_target_property(vendored_includes tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(brougham_core SYSTEM PRIVATE ${vendored_includes})
+else()
+  target_link_libraries(brougham_core PRIVATE tinyobjloader::tinyobjloader
+                                              tomlplusplus::tomlplusplus)
+endif()
+
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/brougham/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/brougham)
 

@@ -1,0 +1,47 @@
+# Fuzzing (docs/robustness.md).
+#
+# Always: the harnesses join the unit-test binary, where
+# tests/robustness_fuzz_regressions_test.cpp replays every input under tests/fuzz/regressions/
+# (each one a crasher fuzzing once found, fixed since).
+#
+# With BROUGHAM_FUZZ=ON (the `fuzz` preset: clang, -fsanitize=fuzzer-no-link,address,undefined
+# and BROUGHAM_VENDORED_PARSERS so tinyobjloader and toml++ are instrumented too): one libFuzzer
+# executable per harness, and a CTest test per target, label `fuzz`, that runs it for
+# BROUGHAM_FUZZ_SECONDS from the seed corpus tests/fuzz/corpus/<target>/ (plus, for obj, the
+# OBJ files of ../shared/models/tinyobjloader when present). New inputs go to the build tree's
+# corpus, never to the source tree. A crash fails the test and leaves crash-* in
+# <build>/fuzz-artifacts/<target>/: fix the bug, then add the file to tests/fuzz/regressions/.
+option(BROUGHAM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+set(BROUGHAM_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz target runs under ctest -L fuzz")
+
+target_sources(brougham_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_harnesses.cpp)
+
+if(BROUGHAM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BROUGHAM_FUZZ needs clang (libFuzzer): use the `fuzz` preset")
+  endif()
+  set(shared_tinyobj_models "${PROJECT_SOURCE_DIR}/../shared/models/tinyobjloader/models")
+  foreach(target scene overrides obj image_compare)
+    add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${target}.cpp
+                                  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_harnesses.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE brougham_core brougham_warnings)
+    target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    set(work_corpus ${CMAKE_BINARY_DIR}/fuzz-corpus/${target})
+    set(artifacts ${CMAKE_BINARY_DIR}/fuzz-artifacts/${target})
+    set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}
+              ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
+    if(target STREQUAL "obj" AND EXISTS ${shared_tinyobj_models})
+      list(APPEND seeds ${shared_tinyobj_models})
+    endif()
+    # -rss_limit_mb: an input that makes the code allocate gigabytes is a finding too (the
+    # resource limits of docs/robustness.md); -timeout: one input taking seconds is a hang.
+    file(MAKE_DIRECTORY ${work_corpus} ${artifacts})
+    add_test(NAME fuzz_${target}
+             COMMAND $<TARGET_FILE:fuzz_${target}> -max_total_time=${BROUGHAM_FUZZ_SECONDS}
+                     -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+                     -artifact_prefix=${artifacts}/ ${work_corpus} ${seeds})
+    math(EXPR ctest_timeout "${BROUGHAM_FUZZ_SECONDS} + 120")
+    set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz TIMEOUT ${ctest_timeout})
+  endforeach()
+endif()
