@@ -14,6 +14,7 @@
 #include "brougham/debug_views.hpp"
 #include "brougham/frame_sequence.hpp"
 #include "brougham/image_io.hpp"
+#include "brougham/memory_budget.hpp"
 #include "brougham/mesh_cache.hpp"
 #include "brougham/resolve.hpp"
 #include "brougham/scene.hpp"
@@ -65,6 +66,21 @@ void check_output_is_not_an_input(const std::filesystem::path& output, const Sce
             throw Error("-o " + output.string() +
                         ": refusing to overwrite a texture the scene uses");
     }
+}
+
+// Refuses an output inside a golden-image folder: goldens change only through
+// `brougham check --update` (DESIGN §6), never as a side effect of `render -o`. A folder is a
+// golden folder when it is named `golden_images` (the project's and the README's layout) or
+// holds a `.brougham-golden` marker file (for goldens kept under another name).
+void check_output_is_not_a_golden(const std::filesystem::path& output) {
+    std::error_code ec;
+    const std::filesystem::path folder =
+        std::filesystem::absolute(output, ec).lexically_normal().parent_path();
+    if (folder.filename() == "golden_images" ||
+        std::filesystem::exists(folder / ".brougham-golden", ec))
+        throw Error("-o " + output.string() +
+                    ": refusing to write into the golden-image folder '" + folder.string() +
+                    "' (update goldens with `brougham check --update`)");
 }
 
 void print_stats_json(const RenderOptions& options, const Scene& scene, int threads,
@@ -178,6 +194,9 @@ int run_render(const RenderOptions& options) {
                     "' does not exist (create it first)");
     for (const int frame : frames)
         check_output_is_not_an_input(sequence ? frame_path(pattern, frame) : first_output, scene);
+    check_output_is_not_a_golden(first_output);
+    // Before any mesh or framebuffer is allocated (docs/robustness.md).
+    check_memory_budget(scene);
 
     MeshCache cache;
     const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);

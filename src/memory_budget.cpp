@@ -1,0 +1,57 @@
+#include "brougham/memory_budget.hpp"
+
+#include <cstdio>
+#include <set>
+#include <string>
+
+#include "brougham/diagnostics.hpp"
+
+namespace brougham {
+
+namespace {
+
+std::string gib(std::uint64_t bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f GiB", double(bytes) / double(std::uint64_t(1) << 30));
+    return text;
+}
+
+} // namespace
+
+std::uint64_t estimate_framebuffer_bytes(int width, int height, int samples) {
+    // 64-bit throughout: 16384² pixels × 4 samples × 28 B overflows 32 bits many times.
+    const std::uint64_t pixels =
+        std::uint64_t(width > 0 ? width : 0) * std::uint64_t(height > 0 ? height : 0);
+    return pixels * std::uint64_t(samples > 0 ? samples : 1) * framebuffer_bytes_per_sample +
+           pixels * image_bytes_per_pixel;
+}
+
+MemoryEstimate estimate_render_memory(const Scene& scene) {
+    MemoryEstimate estimate;
+    estimate.framebuffer =
+        estimate_framebuffer_bytes(scene.image.width, scene.image.height, scene.image.samples);
+    // Count each file once, keyed like MeshCache (weakly canonical path).
+    std::set<std::filesystem::path> files;
+    for (const SceneObject& object : scene.objects) {
+        std::error_code ec;
+        const std::filesystem::path key = std::filesystem::weakly_canonical(object.mesh, ec);
+        if (!files.insert(ec ? object.mesh : key).second) continue;
+        const std::uintmax_t size = std::filesystem::file_size(object.mesh, ec);
+        if (!ec) estimate.meshes += std::uint64_t(size) * mesh_bytes_per_file_byte;
+    }
+    return estimate;
+}
+
+void check_memory_budget(const Scene& scene) {
+    const MemoryEstimate estimate = estimate_render_memory(scene);
+    if (estimate.total() <= memory_budget_bytes) return;
+    throw Error(FileLoc{scene.file.string()},
+                "the render needs about " + gib(estimate.total()) + " (framebuffer " +
+                    std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
+                    " at " + std::to_string(scene.image.samples) + " sample(s): " +
+                    gib(estimate.framebuffer) + ", meshes: " + gib(estimate.meshes) +
+                    "), more than brougham's " + gib(memory_budget_bytes) +
+                    " budget; lower [image] width/height or samples, or use smaller meshes");
+}
+
+} // namespace brougham
