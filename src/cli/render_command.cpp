@@ -189,6 +189,10 @@ int run_render(const RenderOptions& options) {
             ": unknown image format (use .png, .exr, .tif, .hdr, .jpg, .bmp, .tga or .ppm)");
     const std::filesystem::path folder = first_output.parent_path();
     std::error_code folder_error;
+    if (!folder.empty() && std::filesystem::exists(folder, folder_error) &&
+        !std::filesystem::is_directory(folder, folder_error))
+        throw Error("-o " + pattern + ": '" + folder.string() +
+                    "' is a file, not a folder (choose another output folder)");
     if (!folder.empty() && !std::filesystem::is_directory(folder, folder_error))
         throw Error("-o " + pattern + ": the folder '" + folder.string() +
                     "' does not exist (create it first)");
