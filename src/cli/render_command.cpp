@@ -78,9 +78,8 @@ void check_output_is_not_a_golden(const std::filesystem::path& output) {
         std::filesystem::absolute(output, ec).lexically_normal().parent_path();
     if (folder.filename() == "golden_images" ||
         std::filesystem::exists(folder / ".brougham-golden", ec))
-        throw Error("-o " + output.string() +
-                    ": refusing to write into the golden-image folder '" + folder.string() +
-                    "' (update goldens with `brougham check --update`)");
+        throw Error("-o " + output.string() + ": refusing to write into the golden-image folder '" +
+                    folder.string() + "' (update goldens with `brougham check --update`)");
 }
 
 void print_stats_json(const RenderOptions& options, const Scene& scene, int threads,
@@ -136,27 +135,6 @@ private:
     bool enabled_;
 };
 
-// Writes one rendered frame in the requested view.
-WriteSummary write_view(View view, const Framebuffer& fb, const Image& image,
-                        const std::filesystem::path& output) {
-    const bool png = output.extension() == ".png" || output.extension() == ".PNG";
-    switch (view) {
-    case View::shaded:
-        return write_image(image, output);
-    case View::overdraw:
-        write_png_gray8(overdraw_view(fb), fb.width(), fb.height(), output);
-        return {};
-    case View::depth:
-        return write_png_rgb8(depth_view(image), fb.width(), fb.height(), output,
-                              PixelEncoding::raw);
-    case View::normals:
-        if (png)
-            return write_png_rgb8(image.color, fb.width(), fb.height(), output, PixelEncoding::raw);
-        return write_image(image, output);
-    }
-    return {};
-}
-
 int run_render(const RenderOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     std::map<std::string, double> ms;
@@ -204,13 +182,13 @@ int run_render(const RenderOptions& options) {
 
     MeshCache cache;
     const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
+    check_view_attributes(options.view, scene, assets, diagnostics);
     flush_warnings(diagnostics);
     ms["parse_load"] = ms_since(start);
 
     RenderSettings settings;
     settings.rasterizer = options.rasterizer;
     settings.threads = options.threads;
-    if (options.view == View::normals) settings.shading = ShadingOverride::normals;
     Framebuffer fb = make_framebuffer(scene);
     raster::DrawStats stats;
     WriteSummary written;
@@ -231,7 +209,7 @@ int run_render(const RenderOptions& options) {
         }
         auto phase = std::chrono::steady_clock::now();
         const Scene posed = scene_at_frame(scene, frame);
-        render_scene(posed, assets, settings, fb, stats);
+        render_view(options.view, posed, assets, settings, fb, stats);
         ms["draw"] += ms_since(phase);
 
         phase = std::chrono::steady_clock::now();
@@ -241,7 +219,8 @@ int run_render(const RenderOptions& options) {
         ms["resolve"] += ms_since(phase);
 
         phase = std::chrono::steady_clock::now();
-        const WriteSummary frame_written = write_view(options.view, fb, image, output);
+        const WriteSummary frame_written =
+            write_view(options.view, posed, assets, fb, image, output);
         written.nan_components += frame_written.nan_components;
         ms["write"] += ms_since(phase);
         progress.update(++done);
@@ -280,8 +259,15 @@ Subcommand add_render_command(CLI::App& app) {
     const std::map<std::string, View> views{{"shaded", View::shaded},
                                             {"depth", View::depth},
                                             {"normals", View::normals},
-                                            {"overdraw", View::overdraw}};
-    sub->add_option("--view", options->view, "What to write: shaded, depth, normals, overdraw")
+                                            {"overdraw", View::overdraw},
+                                            {"overdraw-heat", View::overdraw_heat},
+                                            {"uv", View::uv},
+                                            {"barycentric", View::barycentric},
+                                            {"wireframe", View::wireframe},
+                                            {"tiles", View::tiles}};
+    sub->add_option("--view", options->view,
+                    "What to write: shaded, depth, normals, overdraw, overdraw-heat, uv, "
+                    "barycentric, wireframe, tiles (docs/views.md)")
         ->transform(CLI::CheckedTransformer(views, CLI::ignore_case));
     const std::map<std::string, RasterizerKind> rasterizers{
         {"tiled", RasterizerKind::tiled}, {"reference", RasterizerKind::reference}};
