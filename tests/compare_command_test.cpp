@@ -8,52 +8,15 @@
 
 #include <gtest/gtest.h>
 
+#include "support/cli_process.hpp"
+
 #include "brougham/image_io.hpp"
 
 using namespace brougham;
 namespace fs = std::filesystem;
+using namespace brougham::testing_support;
 
 namespace {
-
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-        path = fs::temp_directory_path() / ("brougham-" + std::string(info->name()) + "-" +
-                                            std::to_string(std::random_device{}()));
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ignored;
-        fs::remove_all(path, ignored);
-    }
-};
-
-struct ProcessResult {
-    int exit_code = -1;
-    std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
-ProcessResult run_brougham(const TempDir& dir, const std::string& arguments) {
-    const fs::path out = dir.path / "stdout.txt", err = dir.path / "stderr.txt";
-    const std::string command = std::string("'") + BROUGHAM_EXECUTABLE + "' " + arguments + " >'" +
-                                out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    ProcessResult run;
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.out = slurp(out);
-    run.err = slurp(err);
-    return run;
-}
-
-std::string quoted(const fs::path& p) {
-    return "'" + p.string() + "'";
-}
 
 // A 50×40 float EXR; `offset` is added to every value of the pixels [0, changed).
 fs::path write_exr(const TempDir& dir, const std::string& name, float offset = 0,

@@ -14,59 +14,16 @@
 
 #include <gtest/gtest.h>
 
+#include "support/cli_process.hpp"
+
 #include "brougham/check_report.hpp"
 #include "brougham/image_io.hpp"
 
 using namespace brougham;
 namespace fs = std::filesystem;
+using namespace brougham::testing_support;
 
 namespace {
-
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-        path = fs::temp_directory_path() / ("brougham-check-" + std::string(info->name()) + "-" +
-                                            std::to_string(std::random_device{}()));
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ignored;
-        fs::remove_all(path, ignored);
-    }
-};
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
-void spit(const fs::path& p, const std::string& text) {
-    std::ofstream(p, std::ios::binary) << text;
-}
-
-std::string quoted(const fs::path& p) {
-    return "'" + p.string() + "'";
-}
-
-struct ProcessResult {
-    int exit_code = -1;
-    std::string out, err;
-};
-
-// Runs brougham with `arguments`; `environment` is a prefix such as "CI=true" or "env -u CI".
-ProcessResult run_brougham(const TempDir& dir, const std::string& arguments,
-                           const std::string& environment = "env -u CI") {
-    const fs::path out = dir.path / "stdout.txt", err = dir.path / "stderr.txt";
-    const std::string command = environment + " '" + BROUGHAM_EXECUTABLE + "' " + arguments + " >" +
-                                quoted(out) + " 2>" + quoted(err);
-    const int status = std::system(command.c_str());
-    ProcessResult run;
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.out = slurp(out);
-    run.err = slurp(err);
-    return run;
-}
 
 int count_lines_starting(const std::string& text, const std::string& prefix) {
     std::istringstream in(text);
@@ -77,7 +34,7 @@ int count_lines_starting(const std::string& text, const std::string& prefix) {
 
 // The showcase scene at 160×90, meshes by absolute path, optionally with the cube recoloured.
 void write_scene(const fs::path& file, bool recolour = false) {
-    std::string text = slurp(fs::path(BROUGHAM_SOURCE_DIR) / "scenes" / "showcase.toml");
+    std::string text = read_file(fs::path(BROUGHAM_SOURCE_DIR) / "scenes" / "showcase.toml");
     auto replace = [&](const std::string& from, const std::string& to) {
         const std::size_t at = text.find(from);
         ASSERT_NE(at, std::string::npos) << from;
@@ -89,7 +46,7 @@ void write_scene(const fs::path& file, bool recolour = false) {
     for (std::size_t at; (at = text.find("mesh = \"meshes/")) != std::string::npos;)
         text.replace(at, 15, "mesh = \"" + meshes + "/");
     if (recolour) replace("color = [0.8, 0.3, 0.3]", "color = [0.3, 0.8, 0.3]");
-    spit(file, text);
+    write_file(file, text);
 }
 
 // scenes/ with the given stems and golden/ with a golden made by today's renderer for each of
@@ -120,7 +77,7 @@ struct CheckFixture {
 std::vector<std::string> folder_listing(const fs::path& folder) {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(folder))
-        names.push_back(e.path().filename().string() + ":" + slurp(e.path()));
+        names.push_back(e.path().filename().string() + ":" + read_file(e.path()));
     std::sort(names.begin(), names.end());
     return names;
 }
@@ -138,7 +95,7 @@ TEST(CheckCommand, AChangedSceneFailsAndLeavesTheNewImageADiffAndAReportNamingIt
     EXPECT_TRUE(fs::exists(f.report / "recoloured.diff.png"));
     EXPECT_FALSE(fs::exists(f.report / "kept.new.png")) << "passing scenes leave nothing";
 
-    const std::string html = slurp(f.report / "index.html");
+    const std::string html = read_file(f.report / "index.html");
     const std::size_t failing = html.find("data-name=\"recoloured\"");
     const std::size_t passing = html.find("data-name=\"kept\"");
     ASSERT_NE(failing, std::string::npos);
@@ -147,7 +104,7 @@ TEST(CheckCommand, AChangedSceneFailsAndLeavesTheNewImageADiffAndAReportNamingIt
     EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
     EXPECT_EQ(html.find("src=\"http"), std::string::npos) << "the page fetches nothing";
 
-    const std::string junit = slurp(f.report / "junit.xml");
+    const std::string junit = read_file(f.report / "junit.xml");
     EXPECT_NE(junit.find("name=\"recoloured\""), std::string::npos);
     EXPECT_NE(junit.find("<failure type=\"FAILURE\""), std::string::npos);
     EXPECT_NE(junit.find("tests=\"2\" failures=\"1\" errors=\"0\""), std::string::npos) << junit;
@@ -202,18 +159,18 @@ TEST(CheckCommand, UpdateIsRefusedUnderCiAndWritesNothing) {
 TEST(CheckCommand, UpdateRewritesOnlyFailingAndNewGoldensOneLineEach) {
     CheckFixture f({"fresh"}, {"kept", "recoloured"});
     write_scene(f.scenes / "recoloured.toml", true);
-    const std::string kept_before = slurp(f.golden / "kept.png");
+    const std::string kept_before = read_file(f.golden / "kept.png");
     const auto kept_time = fs::last_write_time(f.golden / "kept.png");
-    const std::string recoloured_before = slurp(f.golden / "recoloured.png");
+    const std::string recoloured_before = read_file(f.golden / "recoloured.png");
 
     const ProcessResult run = run_brougham(f.dir, "check " + f.args() + " --update");
     EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
     EXPECT_EQ(count_lines_starting(run.out, "wrote "), 2) << run.out;
     EXPECT_EQ(count_lines_starting(run.out, "wrote " + (f.golden / "fresh.png").string()), 1);
     EXPECT_EQ(count_lines_starting(run.out, "wrote " + (f.golden / "recoloured.png").string()), 1);
-    EXPECT_EQ(slurp(f.golden / "kept.png"), kept_before);
+    EXPECT_EQ(read_file(f.golden / "kept.png"), kept_before);
     EXPECT_EQ(fs::last_write_time(f.golden / "kept.png"), kept_time) << "kept.png was rewritten";
-    EXPECT_NE(slurp(f.golden / "recoloured.png"), recoloured_before);
+    EXPECT_NE(read_file(f.golden / "recoloured.png"), recoloured_before);
 
     const ProcessResult again = run_brougham(f.dir, "check " + f.args());
     EXPECT_EQ(again.exit_code, 0) << again.out;
@@ -228,8 +185,8 @@ TEST(CheckCommand, OrphanGoldensAreListedWithoutChangingTheVerdict) {
     EXPECT_EQ(run.exit_code, 0) << run.out;
     EXPECT_EQ(count_lines_starting(run.out, "orphan: "), 1) << run.out;
     EXPECT_NE(run.out.find("orphan: " + (f.golden / "retired.png").string()), std::string::npos);
-    EXPECT_NE(slurp(f.report / "index.html").find("retired.png"), std::string::npos);
-    EXPECT_NE(slurp(f.report / "junit.xml").find("retired.png"), std::string::npos);
+    EXPECT_NE(read_file(f.report / "index.html").find("retired.png"), std::string::npos);
+    EXPECT_NE(read_file(f.report / "junit.xml").find("retired.png"), std::string::npos);
 }
 
 TEST(CheckCommand, BadFoldersGiveOneLineAndTheDocumentedExitCode) {
@@ -243,14 +200,14 @@ TEST(CheckCommand, BadFoldersGiveOneLineAndTheDocumentedExitCode) {
                            ": the golden folder does not exist\n");
     EXPECT_FALSE(fs::exists(f.report));
     // A report folder that cannot be written (a file is in the way): 4, goldens untouched.
-    spit(f.dir.path / "blocker", "x");
+    write_file(f.dir.path / "blocker", "x");
     const auto before = folder_listing(f.golden);
     run = run_brougham(f.dir, "check " + quoted(f.scenes) + " --golden " + quoted(f.golden) +
                                   " --update --report " + quoted(f.dir.path / "blocker" / "r"));
     EXPECT_EQ(run.exit_code, 4);
     EXPECT_EQ(count_lines_starting(run.err, "brougham: error: "), 1) << run.err;
     EXPECT_EQ(folder_listing(f.golden), before);
-    EXPECT_EQ(slurp(f.dir.path / "blocker"), "x");
+    EXPECT_EQ(read_file(f.dir.path / "blocker"), "x");
     // A scene that does not exist: 4.
     EXPECT_EQ(run_brougham(f.dir, "check " + quoted(f.dir.path / "none.toml") + " --golden " +
                                       quoted(f.golden) + " --report " + quoted(f.report))
@@ -290,7 +247,7 @@ TEST(GoldenCheck, TheProjectsScenesRenderTheSameBytesAtOneAndTwoThreads) {
 TEST(GoldenCheck, SceneArgumentsAndOrphanNames) {
     TempDir dir;
     for (const char* name : {"b.toml", "a.toml", "notes.txt", "c.d.toml"})
-        spit(dir.path / name, "");
+        write_file(dir.path / name, "");
     const auto scenes = expand_scene_arguments({dir.path});
     ASSERT_EQ(scenes.size(), 3u);
     EXPECT_EQ(scenes[0].filename(), "a.toml");
@@ -302,7 +259,7 @@ TEST(GoldenCheck, SceneArgumentsAndOrphanNames) {
     fs::create_directories(golden);
     for (const char* name : {"a.png", "a.exr", "a.12.png", "c.d.png", "z.png", "z.1.exr",
                              ".a.tmp.png", "readme.md", "a.x.png"})
-        spit(golden / name, "");
+        write_file(golden / name, "");
     const auto orphans = find_orphan_goldens(golden, {dir.path / "a.toml"}); // b, c.d beside it
     std::vector<std::string> names;
     for (const auto& o : orphans) names.push_back(o.filename().string());

@@ -9,30 +9,19 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include "support/cli_process.hpp"
+
 #include "brougham/diagnostics.hpp"
 #include "brougham/image_io.hpp"
 
 using namespace brougham;
 namespace fs = std::filesystem;
+using namespace brougham::testing_support;
 
 namespace {
 
 const float inf = std::numeric_limits<float>::infinity();
 const float quiet_nan = std::numeric_limits<float>::quiet_NaN();
-
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-        path = fs::temp_directory_path() / ("brougham-" + std::string(info->name()) + "-" +
-                                            std::to_string(std::random_device{}()));
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ignored;
-        fs::remove_all(path, ignored);
-    }
-};
 
 // A 100×100 (10 000 pixels) RGB image of smooth, distinct values in [0.2, 0.8].
 FloatImage ramp(int width = 100, int height = 100,

@@ -15,12 +15,15 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "support/cli_process.hpp"
+
 #include "brougham/atomic_file.hpp"
 #include "brougham/diagnostics.hpp"
 #include "brougham/version.hpp"
 
 using namespace brougham;
 namespace fs = std::filesystem;
+using namespace brougham::testing_support;
 
 namespace {
 
@@ -34,27 +37,6 @@ float half_rounded(float x) {
     bits += 0x0FFFu + ((bits >> 13) & 1u);
     return std::bit_cast<float>(bits & ~0x1FFFu);
 }
-
-// A fresh folder per test, removed afterwards.
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-        path = fs::temp_directory_path() / ("brougham-" + std::string(info->name()) + "-" +
-                                            std::to_string(std::random_device{}()));
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ignored;
-        fs::remove_all(path, ignored);
-    }
-    std::vector<std::string> entries() const {
-        std::vector<std::string> names;
-        for (const auto& e : fs::directory_iterator(path)) names.push_back(e.path().filename());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
-};
 
 std::string read_bytes(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);

@@ -98,7 +98,9 @@ TEST(RenderCommand, BadArgumentsAreErrorsThatWriteNothing) {
         const ProcessResult run = run_brougham(dir, c.arguments);
         EXPECT_EQ(run.exit_code, c.exit_code) << c.arguments << "\n" << run.err;
         EXPECT_NE(run.err.find(c.message), std::string::npos) << c.arguments << "\n" << run.err;
-        if (c.exit_code == 1) EXPECT_EQ(run.err.rfind("brougham: error: ", 0), 0u) << run.err;
+        if (c.exit_code == 1) {
+            EXPECT_EQ(run.err.rfind("brougham: error: ", 0), 0u) << run.err;
+        }
     }
     // Nothing but the two scenes in the folder, unchanged.
     EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), {}), 2);

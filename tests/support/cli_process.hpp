@@ -1,11 +1,13 @@
 #pragma once
 // Tests that run the brougham executable: a private temporary folder and a process runner.
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <sys/wait.h>
 
@@ -29,6 +31,15 @@ struct TempDir {
     }
     TempDir(const TempDir&) = delete;
     TempDir& operator=(const TempDir&) = delete;
+
+    // The names in the folder, sorted.
+    std::vector<std::string> entries() const {
+        std::vector<std::string> names;
+        for (const auto& e : std::filesystem::directory_iterator(path))
+            names.push_back(e.path().filename());
+        std::sort(names.begin(), names.end());
+        return names;
+    }
 };
 
 struct ProcessResult {
@@ -49,10 +60,11 @@ inline std::string quoted(const std::filesystem::path& p) {
     return "'" + p.string() + "'";
 }
 
-// Runs `brougham <arguments>` with the working directory `dir` (and extra environment
-// assignments such as "CI=true"), capturing stdout and stderr.
+// Runs `brougham <arguments>` with the working directory `dir`, capturing stdout and stderr.
+// `environment` prefixes the command: by default CI is unset, so a test does not inherit the
+// CI run's CI=true (which `check --update` refuses); pass e.g. "CI=true" to set it.
 inline ProcessResult run_brougham(const TempDir& dir, const std::string& arguments,
-                                  const std::string& environment = "") {
+                                  const std::string& environment = "env -u CI") {
     const std::filesystem::path out = dir.path / ".stdout", err = dir.path / ".stderr";
     const std::string command = "cd " + quoted(dir.path) + " && " + environment + " '" +
                                 BROUGHAM_EXECUTABLE + "' " + arguments + " >" + quoted(out) +
