@@ -16,13 +16,15 @@ double ms_between(std::chrono::steady_clock::time_point a,
 }
 
 FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets,
-                           const RenderSettings& settings, Framebuffer& fb,
+                           const RenderSettings& settings, Framebuffer& fb, Image& image,
                            raster::DrawStats& stats) {
     stats = raster::DrawStats{};
     const auto start = std::chrono::steady_clock::now();
     render_scene(scene, assets, settings, fb, stats);
     const auto drawn = std::chrono::steady_clock::now();
-    const Image image = resolve_framebuffer(fb, scene.camera);
+    // The resolve runs on the rasterizer's threads, into the Image of the previous frame.
+    const int threads = settings.rasterizer == RasterizerKind::reference ? 1 : settings.threads;
+    resolve_framebuffer(fb, scene.camera, image, threads);
     const auto resolved = std::chrono::steady_clock::now();
 
     FrameTiming t;
@@ -45,10 +47,12 @@ FrameBenchmarkResult run_frame_benchmark(const Scene& scene, const SceneAssets& 
                                          const RenderSettings& settings, int repeat) {
     FrameBenchmarkResult result;
     Framebuffer fb = make_framebuffer(scene);
-    time_one_frame(scene, assets, settings, fb, result.last_stats); // warm-up
+    Image image; // kept across frames, as a renderer writing a sequence would
+    time_one_frame(scene, assets, settings, fb, image, result.last_stats); // warm-up
     result.frames.reserve(std::size_t(std::max(1, repeat)));
     for (int i = 0; i < std::max(1, repeat); ++i)
-        result.frames.push_back(time_one_frame(scene, assets, settings, fb, result.last_stats));
+        result.frames.push_back(
+            time_one_frame(scene, assets, settings, fb, image, result.last_stats));
     return result;
 }
 

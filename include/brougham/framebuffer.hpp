@@ -32,8 +32,10 @@ public:
         return std::size_t(y) * std::size_t(width_) + std::size_t(x);
     }
 
-    // Every sample to `color` and depth 1; overdraw to 0.
-    void clear(glm::vec4 color);
+    // Every sample to `color`, depth 1 and object id 0; overdraw to 0. Row bands are cleared
+    // in parallel on `threads` threads (≤ 0: all cores; 1: the calling thread); the values do
+    // not depend on the thread count.
+    void clear(glm::vec4 color, int threads = 1);
 
     std::vector<glm::vec4>& colors() { return colors_; }
     const std::vector<glm::vec4>& colors() const { return colors_; }
@@ -50,6 +52,8 @@ public:
     const std::vector<std::uint32_t>& object_ids() const { return object_ids_; }
 
 private:
+    void clear_rows(glm::vec4 color, int y0, int y1); // rows [y0, y1)
+
     int width_, height_, samples_;
     std::vector<glm::vec4> colors_;
     std::vector<float> depths_;
