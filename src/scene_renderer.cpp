@@ -55,8 +55,7 @@ void draw_range(const Rasterizer& rasterizer, const Mesh& mesh, const ResolvedMa
         break;
     case Shading::lambert:
         rasterizer.draw(mesh,
-                        LambertShader{d.clip_from_object, d.normal_matrix, material.diffuse,
-                                      lights.ambient, lights.directional, lights.point,
+                        LambertShader{d.clip_from_object, d.normal_matrix, material.diffuse, lights,
                                       d.world_from_object, maps},
                         d.settings, fb, stats);
         break;

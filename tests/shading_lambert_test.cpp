@@ -46,8 +46,7 @@ Result check_lambert(const glm::mat4& world_from_object, Analytic&& analytic) {
     LambertShader shader{ortho_clip_from_world(half) * world_from_object,
                          normal_matrix_of(world_from_object),
                          albedo,
-                         {0, 0, 0},
-                         {{to_light, light_colour * intensity}}};
+                         {{0, 0, 0}, {{to_light, light_colour * intensity}}, {}}};
     Framebuffer fb(n, n, 1);
     fb.clear({0, 0, 0, 1});
     raster::DrawStats stats;

@@ -120,11 +120,11 @@ Framebuffer draw(const Rasterizer& rasterizer, const RandomScene& s) {
     fb.clear({0.1f, 0.2f, 0.3f, 1.0f});
     raster::DrawStats stats;
     if (s.lambert) {
-        LambertShader shader{s.clip_from_object,
-                             s.normal_matrix,
-                             {0.7f, 0.6f, 0.5f},
-                             {0.05f, 0.05f, 0.05f},
-                             {{glm::normalize(glm::vec3(0.3f, 1, 0.5f)), {1, 1, 1}}}};
+        LambertShader shader{
+            s.clip_from_object,
+            s.normal_matrix,
+            {0.7f, 0.6f, 0.5f},
+            {{0.05f, 0.05f, 0.05f}, {{glm::normalize(glm::vec3(0.3f, 1, 0.5f)), {1, 1, 1}}}, {}}};
         rasterizer.draw(s.mesh, shader, s.settings, fb, stats);
         rasterizer.draw(s.mesh, shader, s.settings, fb, stats); // a second pass tests depth ties
     } else {

@@ -25,10 +25,8 @@ struct LambertShader {
     glm::mat4 clip_from_object{1.0f};
     glm::mat3 normal_matrix{1.0f};      // world_from_object's inverse transpose
     glm::vec3 albedo{0.8f, 0.8f, 0.8f}; // Kd, linear
-    glm::vec3 ambient{0, 0, 0};         // ambient radiance
-    std::vector<DirectionalLightUniform> lights{};
-    std::vector<PointLightUniform> point_lights{};
-    glm::mat4 world_from_object{1.0f}; // for point lights
+    LightUniforms lights{};             // ambient, directional and point lights
+    glm::mat4 world_from_object{1.0f};  // for point lights
     SurfaceMaps maps{};
 
     raster::ShadedVertex<Varyings> vertex(const raster::VertexAttributes& in) const {
@@ -41,17 +39,12 @@ struct LambertShader {
         if (!surface) return std::nullopt;
         const glm::vec3 n = facing_normal(v.normal, f.front_facing);
         // Light reaching the surface, ambient included when the albedo reflects it (no Ka).
-        glm::vec3 light = maps.ambient_reflectance ? glm::vec3(0) : ambient;
-        for (const DirectionalLightUniform& l : lights)
+        glm::vec3 light = maps.ambient_reflectance ? glm::vec3(0) : lights.ambient;
+        for_each_light(lights, v.world_position, [&](const IncidentLight& l) {
             light += std::max(0.0f, glm::dot(n, l.to_light)) * l.radiance;
-        for (const PointLightUniform& l : point_lights) {
-            const glm::vec3 offset = l.position - v.world_position;
-            const float d2 = glm::dot(offset, offset);
-            if (!(d2 > 0.0f)) continue;
-            light += std::max(0.0f, glm::dot(n, offset / std::sqrt(d2))) * (l.intensity / d2);
-        }
+        });
         glm::vec3 color = surface->albedo * light;
-        if (maps.ambient_reflectance) color += surface->ambient_reflectance * ambient;
+        if (maps.ambient_reflectance) color += surface->ambient_reflectance * lights.ambient;
         return glm::vec4(color, 1.0f);
     }
 };
