@@ -42,6 +42,7 @@ if(BROUGHAM_FUZZ)
                      -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
                      -artifact_prefix=${artifacts}/ ${work_corpus} ${seeds})
     math(EXPR ctest_timeout "${BROUGHAM_FUZZ_SECONDS} + 120")
-    set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz TIMEOUT ${ctest_timeout})
+    set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz TIMEOUT ${ctest_timeout}
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan.supp")
   endforeach()
 endif()
