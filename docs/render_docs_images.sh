@@ -1,0 +1,49 @@
+#!/bin/sh
+# Renders every picture docs/ shows into docs/images/, with the project's own binary, so the
+# docs never carry pasted pictures:
+#     docs/render_docs_images.sh [path/to/brougham]      (default: build/brougham)
+# Needs oiiotool (openimageio-tools) for the close-ups and contact sheets. Pictures are small
+# (320 px wide) to keep the repository light; rerun after a change that alters them.
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(dirname "$here")
+brougham=${1:-"$root/build/brougham"}
+out="$here/images"
+scenes="$root/scenes"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+mkdir -p "$out"
+small="--width 320 --height 180"
+
+# docs/views.md: every --view of the showcase.
+for view in shaded depth normals uv barycentric overdraw overdraw-heat wireframe tiles; do
+    "$brougham" render "$scenes/showcase.toml" $small --view "$view" -o "$out/view_$view.png"
+done
+
+# docs/pipeline.md
+# (The vertex, depth and shading stages use the view_* pictures above.)
+# Setup / snap / top-left rule: the showcase at 64 × 36, its overdraw heat blown up 5× without
+# filtering: every pixel inside a closed silhouette is hit exactly as often as surfaces cover it.
+"$brougham" render "$scenes/showcase.toml" --width 64 --height 36 --view overdraw-heat \
+    -o "$tmp/heat_small.png"
+oiiotool "$tmp/heat_small.png" --resample 320x260 -o "$out/stage_raster_heat.png"
+"$brougham" render "$scenes/showcase.toml" --width 64 --height 36 -o "$tmp/shaded_small.png"
+oiiotool "$tmp/shaded_small.png" --resample 320x180 -o "$out/stage_raster_pixels.png"
+# Binning: triangles per 64 × 64 tile.
+"$brougham" render "$scenes/showcase.toml" --view tiles -o "$out/stage_binning.png"
+# Resolve: 1× vs 4× MSAA, a crop of the cube's edge blown up 4×.
+for s in 1 4; do
+    "$brougham" render "$scenes/showcase.toml" --set image.samples=$s -o "$tmp/msaa$s.png"
+    oiiotool "$tmp/msaa$s.png" --cut 80x60+430+110 --resample 320x240 -o "$out/stage_resolve_${s}x.png"
+done
+
+# docs/animation.md: the gimbal-lock sequence as a contact sheet (every 8th frame, both cows).
+"$brougham" render "$scenes/gimbal_lock.toml" --frames 0:48 -o "$tmp/gimbal_%04d.png"
+set --
+for f in 0000 0008 0016 0024 0032 0040 0048; do
+    oiiotool "$tmp/gimbal_$f.png" --resize 240x120 -o "$tmp/sheet_$f.png"
+    set -- "$@" "$tmp/sheet_$f.png"
+done
+oiiotool "$@" --mosaic:pad=2 1x7 -o "$out/gimbal_contact_sheet.png"
+
+echo "wrote $(ls "$out" | wc -l) images to $out"
