@@ -1,5 +1,7 @@
 #include "scene_overrides.hpp"
 
+#include "toml_text_guard.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -88,6 +90,9 @@ private:
 
     // Parses a one-key document whose nodes name this override as their source.
     toml::table parse_located(const std::string& text) const {
+        if (first_non_ascii_outside_strings(text))
+            fail(path_ + ": a non-ASCII character outside a string (quote text values: " + path_ +
+                 "='\"text\"')");
         toml::table document;
         try {
             document = toml::parse(text, std::string_view(origin_));

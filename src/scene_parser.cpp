@@ -14,6 +14,7 @@
 #include "scene_objects.hpp"
 #include "scene_overrides.hpp"
 #include "scene_reader.hpp"
+#include "toml_text_guard.hpp"
 
 // The scene format (DESIGN §4, docs/scene-format.md), section by section. Each reader checks
 // its table's keys, reads each value through SceneReader (types, finiteness, locations) and then
@@ -206,6 +207,10 @@ GoldenTolerances read_test(const TableReader& root,
 Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
                        Diagnostics& diagnostics, std::span<const std::string> overrides) {
     const std::string name = file.string();
+    if (const auto at = first_non_ascii_outside_strings(text))
+        throw Error(FileLoc{name, at->line, at->column},
+                    "a non-ASCII character outside a string or comment (TOML allows them only "
+                    "inside quotes or after #)");
     toml::table document;
     try {
         document = toml::parse(text, std::string_view(name));
