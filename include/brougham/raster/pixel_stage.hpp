@@ -31,21 +31,31 @@ inline float depth_at(const Plane& depth, float x, float y) {
     return std::min(std::max(depth.at(x, y), 0.0f), 1.0f);
 }
 
-// The varyings at the shading point, perspective-correct: (a/w plane) / (1/w plane).
+// The varyings at the shading point, perspective-correct: (a/w plane) / (1/w plane). The
+// offsets from the planes' shared reference point are formed once (Plane::at_offset).
 template <class V, int N>
 Fragment<V> interpolate_fragment(const SetupTriangle<N>& tri, float x, float y) {
     Fragment<V> f;
     f.position = {x, y};
     f.front_facing = tri.front_facing;
-    f.inv_w_ = tri.inv_w.at(x, y);
+    const float dx = x - tri.inv_w.rx, dy = y - tri.inv_w.ry;
+    f.inv_w_ = tri.inv_w.at_offset(dx, dy);
     f.inv_w_plane_ = &tri.inv_w;
     f.varying_planes_ = tri.varyings.data();
     if constexpr (N > 0) {
         float values[N];
-        for (int k = 0; k < N; ++k) values[k] = tri.varyings[k].at(x, y) / f.inv_w_;
+        for (int k = 0; k < N; ++k) values[k] = tri.varyings[k].at_offset(dx, dy) / f.inv_w_;
         std::memcpy(&f.varyings, values, sizeof values);
     }
     return f;
+}
+
+// The shader's colour at shading point (x, y); nullopt when it discards.
+template <Shader S, int N>
+std::optional<glm::vec4> shade_at(const S& shader, const SetupTriangle<N>& tri, float x, float y) {
+    using V = typename S::Varyings;
+    const Fragment<V> fragment = interpolate_fragment<V>(tri, x, y);
+    return shader.fragment(fragment); // a glm::vec4 converts: never discarded
 }
 
 template <Shader S, int N>
@@ -55,6 +65,20 @@ void shade_pixel(const S& shader, const SetupTriangle<N>& tri, int x, int y, std
     ++fragments;
     const std::size_t pixel = target.pixel(x, y);
     ++target.overdraw[pixel];
+
+    // 1×: the one sample is the pixel centre, which is also the shading point —
+    // sample_x(x, {128, 128}) is float(x) + 0.5f exactly — so test and shade there directly.
+    if (target.samples == 1) {
+        const float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
+        const float depth = depth_at(tri.depth, cx, cy);
+        if (!(depth < target.depths[pixel])) return;
+        std::optional<glm::vec4> color = shade_at(shader, tri, cx, cy);
+        if (!color) return; // discarded: no depth, no colour
+        target.depths[pixel] = depth;
+        target.colors[pixel] = *color;
+        target.object_ids[pixel] = settings.object_id;
+        return;
+    }
 
     // Early depth test, per covered sample.
     const auto pattern = sample_pattern(target.samples);
@@ -68,22 +92,14 @@ void shade_pixel(const S& shader, const SetupTriangle<N>& tri, int x, int y, std
     }
     if (!passed) return;
 
-    // Shade once, at the pixel centre (the sample itself at 1×).
-    using V = typename S::Varyings;
-    const Fragment<V> fragment = interpolate_fragment<V>(tri, float(x) + 0.5f, float(y) + 0.5f);
-    glm::vec4 color;
-    if constexpr (std::same_as<decltype(shader.fragment(fragment)), std::optional<glm::vec4>>) {
-        const std::optional<glm::vec4> shaded = shader.fragment(fragment);
-        if (!shaded) return; // discarded: no depth, no colour
-        color = *shaded;
-    } else {
-        color = shader.fragment(fragment);
-    }
+    // Shade once, at the pixel centre.
+    const std::optional<glm::vec4> color = shade_at(shader, tri, float(x) + 0.5f, float(y) + 0.5f);
+    if (!color) return; // discarded: no depth, no colour
 
     for (int s = 0; s < target.samples; ++s) {
         if (!(passed & (1u << s))) continue;
         target.depths[first_sample + s] = depth[s];
-        target.colors[first_sample + s] = color;
+        target.colors[first_sample + s] = *color;
         target.object_ids[first_sample + s] = settings.object_id;
     }
 }

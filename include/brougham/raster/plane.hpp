@@ -13,7 +13,12 @@ struct Plane {
     float a = 0, b = 0, c = 0; // df/dx, df/dy (per pixel), f at the reference point
     float rx = 0, ry = 0;      // reference point (integers)
 
-    float at(float x, float y) const { return (a * (x - rx) + b * (y - ry)) + c; }
+    float at(float x, float y) const { return at_offset(x - rx, y - ry); }
+
+    // The same expression with dx = x − rx and dy = y − ry already formed. The planes of one
+    // set-up triangle share their reference point, so the pixel stage forms the offsets once
+    // per sample for all of them: the same operations on the same values, so the same bits.
+    float at_offset(float dx, float dy) const { return (a * dx + b * dy) + c; }
 };
 
 } // namespace brougham::raster

@@ -38,9 +38,10 @@ struct SetupTriangle {
     std::array<FixedPoint2, 3> vertices;              // snapped, clockwise on screen
     std::array<EdgeFunction, 3> edges;                // edges[i] is opposite vertices[i]
     int min_x = 0, min_y = 0, max_x = -1, max_y = -1; // inclusive pixel box, inside the viewport
-    Plane depth;                                      // window z in [0, 1]
-    Plane inv_w;                                      // 1/w
-    std::array<Plane, N> varyings;                    // varying/w
+    // Every plane's reference point is (min_x, min_y): one (x − rx, y − ry) serves them all.
+    Plane depth;                   // window z in [0, 1]
+    Plane inv_w;                   // 1/w
+    std::array<Plane, N> varyings; // varying/w
     bool front_facing = true;
 
     // Whether the sample at sub-pixel position (px, py) is inside (fill rule applied).
