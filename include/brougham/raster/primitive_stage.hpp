@@ -34,17 +34,9 @@ void run_primitive_stage(const ClipVertex<N>* vertices, const std::uint32_t* ind
             ++stats.nonfinite;
             continue;
         }
-        const ClippedPolygon<N> polygon = clip_triangle(a, b, c, band);
-        if (polygon.count == 0) {
-            ++stats.rejected;
-            continue;
-        }
-        if (polygon.clipped) ++stats.clipped;
-        // The clipped polygon is convex: fan it from its first vertex.
-        for (int i = 1; i + 1 < polygon.count; ++i) {
-            switch (setup_triangle(polygon.vertices[0], polygon.vertices[i],
-                                   polygon.vertices[i + 1], viewport, settings.cull,
-                                   settings.mirrored, setup)) {
+        const auto set_up = [&](const ClipVertex<N>& v0, const ClipVertex<N>& v1,
+                                const ClipVertex<N>& v2) {
+            switch (setup_triangle(v0, v1, v2, viewport, settings.cull, settings.mirrored, setup)) {
             case SetupOutcome::visible:
                 emit(setup);
                 break;
@@ -61,7 +53,24 @@ void run_primitive_stage(const ClipVertex<N>* vertices, const std::uint32_t* ind
                 ++stats.rejected;
                 break;
             }
+        };
+        // Nearly every triangle is inside every clip plane: set it up from the vertices
+        // themselves, which is what clip_triangle would return (the same three vertices, one
+        // fan triangle), without building the 9-vertex polygon.
+        if ((outcode(a.position, band) | outcode(b.position, band) | outcode(c.position, band)) ==
+            0) {
+            set_up(a, b, c);
+            continue;
         }
+        const ClippedPolygon<N> polygon = clip_triangle(a, b, c, band);
+        if (polygon.count == 0) {
+            ++stats.rejected;
+            continue;
+        }
+        if (polygon.clipped) ++stats.clipped;
+        // The clipped polygon is convex: fan it from its first vertex.
+        for (int i = 1; i + 1 < polygon.count; ++i)
+            set_up(polygon.vertices[0], polygon.vertices[i], polygon.vertices[i + 1]);
     }
 }
 
