@@ -97,7 +97,8 @@ Image render_frame(const Scene& scene, const SceneAssets& assets, int frame, int
     Framebuffer fb = make_framebuffer(scene);
     raster::DrawStats stats;
     render_scene(scene, assets, settings, fb, stats);
-    Image image = resolve_framebuffer(fb, scene.camera);
+    Image image;
+    resolve_framebuffer(fb, scene.camera, image, threads);
     image.exposure = scene.image.exposure;
     image.scene_path = scene.file.string();
     return image;

@@ -117,7 +117,7 @@ Framebuffer make_framebuffer(const Scene& scene) {
 
 void render_scene(const Scene& scene, const SceneAssets& assets, const RenderSettings& settings,
                   Framebuffer& fb, raster::DrawStats& stats) {
-    fb.clear(glm::vec4(scene.image.background, 1.0f));
+    fb.clear(glm::vec4(scene.image.background, 1.0f), settings.threads);
     if (settings.rasterizer == RasterizerKind::reference) {
         draw_objects(raster::ReferenceRasterizer{}, scene, assets, settings, fb, stats);
     } else {

@@ -191,6 +191,7 @@ int run_render(const RenderOptions& options) {
     settings.threads = options.threads;
     Framebuffer fb = make_framebuffer(scene);
     raster::DrawStats stats;
+    Image image; // reused by every frame
     WriteSummary written;
     ms["draw"] = ms["resolve"] = ms["write"] = 0;
 
@@ -213,7 +214,7 @@ int run_render(const RenderOptions& options) {
         ms["draw"] += ms_since(phase);
 
         phase = std::chrono::steady_clock::now();
-        Image image = resolve_framebuffer(fb, posed.camera);
+        resolve_framebuffer(fb, posed.camera, image, settings.threads);
         image.exposure = scene.image.exposure;
         image.scene_path = scene.file.string();
         ms["resolve"] += ms_since(phase);
