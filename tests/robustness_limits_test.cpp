@@ -41,11 +41,12 @@ TEST(MemoryBudget, RenderBeyondTheBudgetIsAClearErrorBeforeAllocating) {
                scene_text(cube, "width = 16384\nheight = 16384\nsamples = 4", false));
     const ProcessResult run = run_brougham(dir, "render huge.toml -o out.png", "timeout 20");
     EXPECT_EQ(run.exit_code, 1) << run.err;
-    EXPECT_EQ(run.err, "brougham: error: " + (dir.path / "huge.toml").string() +
-                           ": the render needs about 31.5 GiB (framebuffer 16384x16384 at 4 "
-                           "sample(s): 31.5 GiB, meshes: 0.0 GiB), more than brougham's 8.0 GiB "
-                           "budget; lower [image] width/height or samples, or use smaller "
-                           "meshes\n");
+    // The scene is named as given on the command line; 16384² pixels × (4 × 28 + 24) bytes
+    // = 34.0 GiB.
+    EXPECT_EQ(run.err, "brougham: error: huge.toml: the render needs about 34.0 GiB (framebuffer "
+                       "16384x16384 at 4 sample(s): 34.0 GiB, meshes: 0.0 GiB), more than "
+                       "brougham's 8.0 GiB budget; lower [image] width/height or samples, or use "
+                       "smaller meshes\n");
     EXPECT_FALSE(fs::exists(dir.path / "out.png"));
 }
 
