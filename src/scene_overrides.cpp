@@ -90,11 +90,13 @@ private:
 
     // Parses a one-key document whose nodes name this override as their source.
     toml::table parse_located(const std::string& text) const {
-        if (first_non_ascii_outside_strings(text))
-            fail(path_ + ": a non-ASCII character outside a string (quote text values: " + path_ +
-                 "='\"text\"')");
         toml::table document;
         try {
+            // The guarded order of src/toml_text_guard.hpp: shadow, then the check, then the text.
+            (void)toml::parse(ascii_shadow(text), std::string_view(origin_));
+            if (first_non_ascii_outside_strings(text))
+                fail(path_ + ": a non-ASCII character outside a string (quote text values: " +
+                     path_ + "='\"text\"')");
             document = toml::parse(text, std::string_view(origin_));
         } catch (const toml::parse_error&) {
             fail(path_ + ": the value is not TOML (strings need quotes: " + path_ + "='\"text\"')");

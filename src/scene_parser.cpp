@@ -207,12 +207,14 @@ GoldenTolerances read_test(const TableReader& root,
 Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
                        Diagnostics& diagnostics, std::span<const std::string> overrides) {
     const std::string name = file.string();
-    if (const auto at = first_non_ascii_outside_strings(text))
-        throw Error(FileLoc{name, at->line, at->column},
-                    "a non-ASCII character outside a string or comment (TOML allows them only "
-                    "inside quotes or after #)");
     toml::table document;
     try {
+        // The guarded order of src/toml_text_guard.hpp: shadow, then the check, then the text.
+        (void)toml::parse(ascii_shadow(text), std::string_view(name));
+        if (const auto at = first_non_ascii_outside_strings(text))
+            throw Error(FileLoc{name, at->line, at->column},
+                        "a non-ASCII character outside a string or comment (TOML allows them "
+                        "only inside quotes or after #)");
         document = toml::parse(text, std::string_view(name));
     } catch (const toml::parse_error& error) {
         throw Error(FileLoc{name, static_cast<int>(error.source().begin.line),

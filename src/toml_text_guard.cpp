@@ -72,6 +72,13 @@ private:
 
 } // namespace
 
+std::string ascii_shadow(std::string_view text) {
+    std::string shadow(text);
+    for (char& c : shadow)
+        if (static_cast<unsigned char>(c) >= 0x80) c = 'x';
+    return shadow;
+}
+
 std::optional<TextPosition> first_non_ascii_outside_strings(std::string_view text) {
     return TomlTextScanner(text).first_non_ascii_outside_strings();
 }

@@ -26,11 +26,18 @@ std::string error_of(const std::string& text, std::span<const std::string> overr
 } // namespace
 
 TEST(SceneTextGuard, NonAsciiOutsideStringsIsALocatedError) {
-    EXPECT_EQ(error_of("[image]\nwidth = 64 \xD2\x97\n" + valid_tail),
-              "s.toml:2:12: a non-ASCII character outside a string or comment (TOML allows them "
+    // Well-formed but for a non-ASCII bare key: our own message, at the character.
+    EXPECT_EQ(error_of("[image]\nwidth = 64\n\xC3\xA9 = 1\n" + valid_tail),
+              "s.toml:3:1: a non-ASCII character outside a string or comment (TOML allows them "
               "only inside quotes or after #)");
-    // The fuzzer's input: U+0497 where a key should be.
-    EXPECT_EQ(error_of(std::string("\xD2\x97\x00\x08", 4)).rfind("s.toml:1:1: a non-ASCII", 0), 0u);
+    // Malformed around it: toml++'s own message, from the ASCII shadow, at the same spot.
+    EXPECT_EQ(error_of("[image]\nwidth = 64 \xD2\x97\n" + valid_tail).rfind("s.toml:2:", 0), 0u);
+    // The fuzzers' inputs: U+0497 where a key should be, and one behind a broken array.
+    EXPECT_EQ(error_of(std::string("\xD2\x97\x00\x08", 4)).rfind("s.toml:1:", 0), 0u);
+    const std::string crash("camdr=[0.i\\\\\\\x00mldr\x7f\x7f\x7f\x7f\x7f\x7f\x7f\x7fin\\'"
+                            "\\\\\x00\x00\x00\x00\x00r\xc3\xb4\xcf\x99[\\c ",
+                            52);
+    EXPECT_NE(error_of(crash), "");
 }
 
 TEST(SceneTextGuard, NonAsciiInsideStringsAndCommentsIsFine) {
@@ -45,7 +52,12 @@ TEST(SceneTextGuard, NonAsciiInsideStringsAndCommentsIsFine) {
 }
 
 TEST(SceneTextGuard, OverrideValuesAreGuardedToo) {
-    const std::vector<std::string> overrides{"camera.fov_y=3\xD2\x97"};
-    EXPECT_NE(error_of(valid_tail, overrides).find("--set camera.fov_y=3"), std::string::npos);
-    EXPECT_NE(error_of(valid_tail, overrides).find("non-ASCII"), std::string::npos);
+    // A non-ASCII bare key in an otherwise well-formed value: our message.
+    const std::vector<std::string> bare_key{"camera.up={\xC3\xA9 = 1}"};
+    EXPECT_NE(error_of(valid_tail, bare_key).find("--set camera.up="), std::string::npos);
+    EXPECT_NE(error_of(valid_tail, bare_key).find("non-ASCII"), std::string::npos);
+    // Malformed around it: the value is not TOML (found from the ASCII shadow).
+    const std::vector<std::string> broken{"camera.fov_y=3\xD2\x97"};
+    EXPECT_NE(error_of(valid_tail, broken).find("--set camera.fov_y=3"), std::string::npos);
+    EXPECT_NE(error_of(valid_tail, broken).find("not TOML"), std::string::npos);
 }
