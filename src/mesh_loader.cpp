@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -200,18 +201,45 @@ struct ObjData {
     TinyobjWarnings warnings;
 };
 
+// The OBJ text with its `vw` (skin weight) lines emptied, line breaks kept so tinyobjloader's
+// line numbers stay right. brougham draws no skins, and tinyobjloader 2.0.0rc10 converts a
+// joint id to int without a range check (undefined behaviour for 1e30 or inf; found by
+// fuzz_obj, tests/fuzz/regressions/obj/).
+std::string without_skin_weights(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    std::size_t line = 0;
+    while (line < text.size()) {
+        std::size_t end = text.find('\n', line);
+        end = end == std::string::npos ? text.size() : end + 1; // keeps the '\n'
+        const std::size_t first = text.find_first_not_of(" \t", line);
+        const bool skin_weight = first != std::string::npos && first + 2 < end &&
+                                 text.compare(first, 2, "vw") == 0 &&
+                                 (text[first + 2] == ' ' || text[first + 2] == '\t');
+        if (skin_weight) {
+            if (text[end - 1] == '\n') out += '\n';
+        } else {
+            out.append(text, line, end - line);
+        }
+        line = end;
+    }
+    return out;
+}
+
 // Parse: tinyobjloader's LoadObj on a stream we opened ourselves (the same parser as
 // ObjReader::ParseFromFile), with a material reader that records where materials came from.
 ObjData parse_obj(const fs::path& file) {
     const FileLoc where{file.string()};
     std::error_code ec;
     if (fs::is_directory(file, ec)) throw Error(where, "cannot open OBJ: it is a directory");
-    std::ifstream stream(file, std::ios::binary);
-    if (!stream) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
         const bool exists = fs::exists(file, ec);
         throw Error(where, exists ? "cannot open OBJ: permission denied or unreadable"
                                   : "cannot open OBJ: no such file");
     }
+    std::istringstream stream(without_skin_weights(
+        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>())));
     fs::path folder = file.parent_path();
     if (folder.empty()) folder = ".";
     RecordingMaterialReader material_reader(folder);
