@@ -13,6 +13,11 @@
 # <build>/fuzz-artifacts/<target>/: fix the bug, then add the file to tests/fuzz/regressions/.
 option(BROUGHAM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 set(BROUGHAM_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz target runs under ctest -L fuzz")
+# CI fuzzes deterministically: a fixed seed and a fixed number of inputs (whichever of the two
+# bounds comes first), so a run that passed once passes again on the same commit, and a new
+# finding comes from a code change, not from luck. Raise both for a longer search.
+set(BROUGHAM_FUZZ_RUNS 20000 CACHE STRING "Inputs each fuzz target tries under ctest -L fuzz")
+set(BROUGHAM_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed for ctest -L fuzz")
 
 target_sources(brougham_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_harnesses.cpp)
 
@@ -39,6 +44,7 @@ if(BROUGHAM_FUZZ)
     file(MAKE_DIRECTORY ${work_corpus} ${artifacts})
     add_test(NAME fuzz_${target}
              COMMAND $<TARGET_FILE:fuzz_${target}> -max_total_time=${BROUGHAM_FUZZ_SECONDS}
+                     -runs=${BROUGHAM_FUZZ_RUNS} -seed=${BROUGHAM_FUZZ_SEED}
                      -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
                      -artifact_prefix=${artifacts}/ ${work_corpus} ${seeds})
     math(EXPR ctest_timeout "${BROUGHAM_FUZZ_SECONDS} + 120")

@@ -34,9 +34,10 @@ TEST(SceneTextGuard, NonAsciiOutsideStringsIsALocatedError) {
     EXPECT_EQ(error_of("[image]\nwidth = 64 \xD2\x97\n" + valid_tail).rfind("s.toml:2:", 0), 0u);
     // The fuzzers' inputs: U+0497 where a key should be, and one behind a broken array.
     EXPECT_EQ(error_of(std::string("\xD2\x97\x00\x08", 4)).rfind("s.toml:1:", 0), 0u);
-    const std::string crash("camdr=[0.i\\\\\\\x00mldr\x7f\x7f\x7f\x7f\x7f\x7f\x7f\x7fin\\'"
-                            "\\\\\x00\x00\x00\x00\x00r\xc3\xb4\xcf\x99[\\c ",
-                            52);
+    static const char crash_bytes[] =
+        "camdr=[0.i\\\\\\\x00mldr\x7f\x7f\x7f\x7f\x7f\x7f\x7f\x7fin\\'"
+        "\\\\\x00\x00\x00\x00\x00r\xc3\xb4\xcf\x99[\\c ";
+    const std::string crash(crash_bytes, sizeof crash_bytes - 1); // it holds NULs
     EXPECT_NE(error_of(crash), "");
 }
 
