@@ -99,9 +99,9 @@ void draw_with_view_shader(const Rasterizer& rasterizer, View view, const Scene&
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Mesh& mesh = *assets.objects[i].mesh;
         const glm::mat4 world_from_object =
-            views::world_from_object_of(scene.objects[i], assets.objects[i]);
+            world_from_object_of(scene.objects[i], assets.objects[i]);
         raster::DrawSettings settings;
-        settings.cull = views::face_cull_of(scene.objects[i].cull);
+        settings.cull = face_cull_of(scene.objects[i].cull);
         settings.mirrored = glm::determinant(glm::mat3(world_from_object)) < 0;
         settings.object_id = std::uint32_t(i + 1);
         const glm::mat4 clip_from_object = clip_from_world * world_from_object;

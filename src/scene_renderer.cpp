@@ -16,18 +16,6 @@ namespace brougham {
 
 namespace {
 
-raster::FaceCull face_cull(CullMode mode) {
-    switch (mode) {
-    case CullMode::back:
-        return raster::FaceCull::back;
-    case CullMode::front:
-        return raster::FaceCull::front;
-    case CullMode::none:
-        return raster::FaceCull::none;
-    }
-    return raster::FaceCull::back;
-}
-
 // What one draw of one material range needs besides the material.
 struct ObjectDraw {
     glm::mat4 clip_from_object;
@@ -82,11 +70,11 @@ void draw_objects(const Rasterizer& rasterizer, const Scene& scene, const SceneA
         const ObjectAssets& loaded = assets.objects[i];
         const Mesh& mesh = *loaded.mesh;
         ObjectDraw d;
-        d.world_from_object = object.transform.world_from_object() * loaded.object_from_mesh;
+        d.world_from_object = world_from_object_of(object, loaded);
         d.clip_from_object = clip_from_world * d.world_from_object;
         d.normal_matrix = normal_matrix_of(d.world_from_object);
         d.camera_position = camera_position;
-        d.settings.cull = face_cull(object.cull);
+        d.settings.cull = face_cull_of(object.cull);
         d.settings.mirrored = glm::determinant(glm::mat3(d.world_from_object)) < 0;
         d.settings.object_id = std::uint32_t(i + 1);
 
@@ -106,6 +94,18 @@ void draw_objects(const Rasterizer& rasterizer, const Scene& scene, const SceneA
 }
 
 } // namespace
+
+raster::FaceCull face_cull_of(CullMode mode) {
+    switch (mode) {
+    case CullMode::back:
+        return raster::FaceCull::back;
+    case CullMode::front:
+        return raster::FaceCull::front;
+    case CullMode::none:
+        return raster::FaceCull::none;
+    }
+    return raster::FaceCull::back;
+}
 
 int rasterizer_thread_count(int requested) {
     return raster::TiledRasterizer(requested).threads();

@@ -4,6 +4,7 @@
 
 #include "brougham/framebuffer.hpp"
 #include "brougham/raster/draw_stats.hpp"
+#include "brougham/raster/triangle_setup.hpp"
 #include "brougham/scene.hpp"
 #include "brougham/scene_assets.hpp"
 
@@ -22,6 +23,14 @@ struct RenderSettings {
     int threads = 0; // tiled only; 0 = the hardware thread count
     ShadingOverride shading = ShadingOverride::none;
 };
+
+// The rasterizer's cull mode for a scene object's `cull`.
+raster::FaceCull face_cull_of(CullMode mode);
+
+// A loaded object's world_from_object: its transform times the mesh's fit matrix.
+inline glm::mat4 world_from_object_of(const SceneObject& object, const ObjectAssets& loaded) {
+    return object.transform.world_from_object() * loaded.object_from_mesh;
+}
 
 // The threads the tiled rasterizer uses when asked for `requested` (≤ 0: all cores).
 int rasterizer_thread_count(int requested);

@@ -10,6 +10,7 @@
 #include "brougham/raster/vertex_stage.hpp"
 #include "brougham/scene.hpp"
 #include "brougham/scene_assets.hpp"
+#include "brougham/scene_renderer.hpp"
 
 namespace brougham::views {
 
@@ -22,14 +23,6 @@ struct PositionShader {
     }
     glm::vec4 fragment(const raster::Fragment<Varyings>&) const { return glm::vec4(1.0f); }
 };
-
-// The rasterizer's cull mode for a scene object.
-raster::FaceCull face_cull_of(CullMode mode);
-
-// The object's world_from_object, including the fit matrix.
-inline glm::mat4 world_from_object_of(const SceneObject& object, const ObjectAssets& loaded) {
-    return object.transform.world_from_object() * loaded.object_from_mesh;
-}
 
 // Calls emit(const raster::SetupTriangle<0>&) for every triangle of every object that survives
 // the primitive stage at width × height, objects in order, triangles in submission order.

@@ -8,22 +8,6 @@
 
 namespace brougham {
 
-namespace views {
-
-raster::FaceCull face_cull_of(CullMode mode) {
-    switch (mode) {
-    case CullMode::back:
-        return raster::FaceCull::back;
-    case CullMode::front:
-        return raster::FaceCull::front;
-    case CullMode::none:
-        return raster::FaceCull::none;
-    }
-    return raster::FaceCull::back;
-}
-
-} // namespace views
-
 std::vector<ScreenEdge> scene_edges(const Scene& scene, const SceneAssets& assets, int width,
                                     int height) {
     std::vector<ScreenEdge> edges;
