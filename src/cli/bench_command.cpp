@@ -13,6 +13,7 @@
 #include "brougham/scene_assets.hpp"
 #include "brougham/scene_renderer.hpp"
 #include "cli/command.hpp"
+#include "cli/render_options.hpp"
 
 namespace brougham::cli {
 
@@ -104,19 +105,10 @@ Subcommand add_bench_command(CLI::App& app) {
     sub->add_option("scene", options->scene, "Scene file (TOML)")->required();
     sub->add_option("--repeat", options->repeat, "Timed frames after one warm-up (default 20)")
         ->check(CLI::Range(1, 100000));
-    sub->add_option("--threads", options->threads, "Rasterizer threads (default: all cores)")
-        ->check(CLI::Range(1, 1024));
-    sub->add_option("--width", options->width, "Override [image] width")
-        ->check(CLI::Range(1, max_image_side));
-    sub->add_option("--height", options->height, "Override [image] height")
-        ->check(CLI::Range(1, max_image_side));
-    const std::map<std::string, RasterizerKind> rasterizers{
-        {"tiled", RasterizerKind::tiled}, {"reference", RasterizerKind::reference}};
-    sub->add_option("--rasterizer", options->rasterizer,
-                    "tiled (default, parallel) or reference (the scalar oracle)")
-        ->transform(CLI::CheckedTransformer(rasterizers, CLI::ignore_case));
-    sub->add_option("--set", options->overrides,
-                    "Override a scene value: key.path=value (TOML value), e.g. camera.fov_y=30");
+    add_threads_option(sub, options->threads);
+    add_size_options(sub, options->width, options->height);
+    add_rasterizer_option(sub, options->rasterizer);
+    add_set_option(sub, options->overrides);
     return {sub, [options] { return run_bench(*options); }};
 }
 

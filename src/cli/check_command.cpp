@@ -14,6 +14,7 @@
 #include "brougham/diagnostics.hpp"
 #include "brougham/golden_check.hpp"
 #include "cli/command.hpp"
+#include "cli/render_options.hpp"
 
 namespace brougham::cli {
 
@@ -176,8 +177,7 @@ Subcommand add_check_command(CLI::App& app) {
     sub->add_option("--report", options->report_dir,
                     "Report folder: index.html, junit.xml, new images of failing scenes")
         ->capture_default_str();
-    sub->add_option("--threads", options->threads, "Rasterizer threads (default: all cores)")
-        ->check(CLI::Range(1, 1024));
+    add_threads_option(sub, options->threads);
     sub->footer(footer);
     return {sub, [options] { return run_check(*options); }};
 }

@@ -21,6 +21,7 @@
 #include "brougham/scene_assets.hpp"
 #include "brougham/scene_renderer.hpp"
 #include "cli/command.hpp"
+#include "cli/render_options.hpp"
 
 namespace brougham::cli {
 
@@ -251,12 +252,8 @@ Subcommand add_render_command(CLI::App& app) {
     sub->add_option("scene", options->scene, "Scene file (TOML)")->required();
     sub->add_option("-o,--output", options->output,
                     "Output image; the format follows the extension (default: <scene-stem>.png)");
-    sub->add_option("--width", options->width, "Override [image] width")
-        ->check(CLI::Range(1, max_image_side));
-    sub->add_option("--height", options->height, "Override [image] height")
-        ->check(CLI::Range(1, max_image_side));
-    sub->add_option("--threads", options->threads, "Rasterizer threads (default: all cores)")
-        ->check(CLI::Range(1, 1024));
+    add_size_options(sub, options->width, options->height);
+    add_threads_option(sub, options->threads);
     const std::map<std::string, View> views{{"shaded", View::shaded},
                                             {"depth", View::depth},
                                             {"normals", View::normals},
@@ -270,13 +267,8 @@ Subcommand add_render_command(CLI::App& app) {
                     "What to write: shaded, depth, normals, overdraw, overdraw-heat, uv, "
                     "barycentric, wireframe, tiles (docs/views.md)")
         ->transform(CLI::CheckedTransformer(views, CLI::ignore_case));
-    const std::map<std::string, RasterizerKind> rasterizers{
-        {"tiled", RasterizerKind::tiled}, {"reference", RasterizerKind::reference}};
-    sub->add_option("--rasterizer", options->rasterizer,
-                    "tiled (default, parallel) or reference (the scalar oracle)")
-        ->transform(CLI::CheckedTransformer(rasterizers, CLI::ignore_case));
-    sub->add_option("--set", options->overrides,
-                    "Override a scene value: key.path=value (TOML value), e.g. camera.fov_y=30");
+    add_rasterizer_option(sub, options->rasterizer);
+    add_set_option(sub, options->overrides);
     sub->add_option("--frames", options->frames,
                     "Inclusive range of animation frames A:B (default: all); -o then needs a "
                     "pattern such as out/frame_%04d.png");

@@ -1,0 +1,40 @@
+#pragma once
+// The options render, bench and check share, declared once so they read and check the same.
+
+#include <CLI/CLI.hpp>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "brougham/scene.hpp"
+#include "brougham/scene_renderer.hpp"
+
+namespace brougham::cli {
+
+inline void add_threads_option(CLI::App* sub, int& threads) {
+    sub->add_option("--threads", threads, "Rasterizer threads (default: all cores)")
+        ->check(CLI::Range(1, 1024));
+}
+
+inline void add_size_options(CLI::App* sub, int& width, int& height) {
+    sub->add_option("--width", width, "Override [image] width")
+        ->check(CLI::Range(1, max_image_side));
+    sub->add_option("--height", height, "Override [image] height")
+        ->check(CLI::Range(1, max_image_side));
+}
+
+inline void add_rasterizer_option(CLI::App* sub, RasterizerKind& rasterizer) {
+    const std::map<std::string, RasterizerKind> rasterizers{
+        {"tiled", RasterizerKind::tiled}, {"reference", RasterizerKind::reference}};
+    sub->add_option("--rasterizer", rasterizer,
+                    "tiled (default, parallel) or reference (the scalar oracle)")
+        ->transform(CLI::CheckedTransformer(rasterizers, CLI::ignore_case));
+}
+
+inline void add_set_option(CLI::App* sub, std::vector<std::string>& overrides) {
+    sub->add_option("--set", overrides,
+                    "Override a scene value: key.path=value (TOML value), e.g. camera.fov_y=30");
+}
+
+} // namespace brougham::cli
