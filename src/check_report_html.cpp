@@ -9,6 +9,7 @@
 
 #include "brougham/atomic_file.hpp"
 #include "brougham/version.hpp"
+#include "markup_escape.hpp"
 
 namespace brougham {
 
@@ -20,33 +21,6 @@ std::string number(double v, const char* format = "%.4g") {
     char buffer[48];
     std::snprintf(buffer, sizeof buffer, format, v);
     return buffer;
-}
-
-std::string escaped(const std::string& text) {
-    std::string out;
-    out.reserve(text.size());
-    for (char ch : text) {
-        switch (ch) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        case '\'':
-            out += "&#39;";
-            break;
-        default:
-            out += ch;
-        }
-    }
-    return out;
 }
 
 std::string base64(const std::string& bytes) {
@@ -158,7 +132,7 @@ document.querySelectorAll('.images').forEach(function (row) {
 std::string image_figure(const std::string& png, const std::string& role, const std::string& label,
                          const std::string& caption) {
     if (png.empty())
-        return "<figure><div class=\"missing\">no " + escaped(label) + "</div><figcaption>" +
+        return "<figure><div class=\"missing\">no " + markup_escaped(label) + "</div><figcaption>" +
                caption + "</figcaption></figure>";
     return "<figure class=\"" + std::string(role == "diff" ? "" : "flip") + "\"><img class=\"" +
            role + "\" data-label=\"" + label + "\" alt=\"" + label +
@@ -174,14 +148,15 @@ void write_stats(std::ostringstream& out, const GoldenComparison& g, const Compa
         out << "<tr><td>" << name << "</td><td>" << value << "</td></tr>";
     };
     row("golden",
-        escaped(g.golden.string()) + (g.frame ? ", frame " + std::to_string(g.frame) : ""));
+        markup_escaped(g.golden.string()) + (g.frame ? ", frame " + std::to_string(g.frame) : ""));
     if (r.width) row("size", std::to_string(r.width) + " × " + std::to_string(r.height));
     if (!g.missing && r.verdict != Verdict::file_error && r.verdict != Verdict::mismatch) {
         if (r.identical) {
             row("difference", "none: decoded pixels identical");
         } else {
             row("max error", number(r.max_error) + " at pixel (" + std::to_string(r.max_x) + ", " +
-                                 std::to_string(r.max_y) + ") channel " + escaped(r.max_channel));
+                                 std::to_string(r.max_y) + ") channel " +
+                                 markup_escaped(r.max_channel));
             row("mean / RMS", number(r.mean_error) + " / " + number(r.rms_error));
             row("PSNR", number(r.psnr, "%.2f") + " dB");
         }
@@ -195,7 +170,8 @@ void write_stats(std::ostringstream& out, const GoldenComparison& g, const Compa
                           (custom ? " (from the scene's [test])" : " (defaults)"));
     std::string files;
     for (const auto* f : {&g.new_file, &g.diff_file})
-        if (!f->empty()) files += (files.empty() ? "" : ", ") + escaped(f->filename().string());
+        if (!f->empty())
+            files += (files.empty() ? "" : ", ") + markup_escaped(f->filename().string());
     if (!files.empty()) row("left for review", files);
     out << "</table>";
 }
@@ -208,22 +184,24 @@ void write_scene(std::ostringstream& out, const SceneCheck& s) {
                    [](unsigned char ch) { return char(std::tolower(ch)); });
     out << "<details class=\"scene " << verdict_class(s.verdict) << "\" data-verdict=\""
         << verdict_name(s.verdict) << "\" data-severity=\"" << int(s.verdict) << "\" data-name=\""
-        << escaped(s.stem) << "\" data-search=\"" << escaped(lower) << "\"" << (fold ? "" : " open")
-        << "><summary>" << badge(s.verdict) << escaped(s.stem) << "<span class=\"path\">"
-        << escaped(s.scene_file.string()) << "</span>";
+        << markup_escaped(s.stem) << "\" data-search=\"" << markup_escaped(lower) << "\""
+        << (fold ? "" : " open") << "><summary>" << badge(s.verdict) << markup_escaped(s.stem)
+        << "<span class=\"path\">" << markup_escaped(s.scene_file.string()) << "</span>";
     if (fold && !s.comparisons.empty())
         out << "<span class=\"line\">"
-            << escaped(describe_comparison(s.comparisons.front(), s.thresholds)) << "</span>";
+            << markup_escaped(describe_comparison(s.comparisons.front(), s.thresholds))
+            << "</span>";
     out << "</summary>";
     if (!s.error.empty())
-        out << "<div class=\"comparison\"><p class=\"reason\">" << escaped(s.error) << "</p></div>";
+        out << "<div class=\"comparison\"><p class=\"reason\">" << markup_escaped(s.error)
+            << "</p></div>";
     for (const GoldenComparison& g : s.comparisons) {
         out << "<div class=\"comparison\"><p class=\"reason\">" << badge(g.result.verdict)
-            << escaped(describe_comparison(g, s.thresholds)) << "</p><div class=\"images\">"
+            << markup_escaped(describe_comparison(g, s.thresholds)) << "</p><div class=\"images\">"
             << image_figure(g.new_png, "new", "new",
                             g.golden_png.empty() ? "render" : "render · hover to see the golden")
             << image_figure(g.golden_png, "golden", "golden",
-                            escaped(g.golden.filename().string()) +
+                            markup_escaped(g.golden.filename().string()) +
                                 (g.golden_png.empty() ? "" : " · hover to see the new"))
             << image_figure(g.diff_png, "diff", "diff",
                             g.diff_png.empty()
@@ -235,7 +213,7 @@ void write_scene(std::ostringstream& out, const SceneCheck& s) {
         out << "</div>";
     }
     for (const std::string& w : s.warnings)
-        out << "<div class=\"comparison\"><p class=\"reason\">warning: " << escaped(w)
+        out << "<div class=\"comparison\"><p class=\"reason\">warning: " << markup_escaped(w)
             << "</p></div>";
     out << "</details>\n";
 }
@@ -277,8 +255,9 @@ std::string check_report_html(const GoldenCheckRun& run, const ReportContext& co
     std::ostringstream out;
     out << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
         << "<meta name=\"viewport\" content=\"width=device-width,initial-scale=1\"><title>"
-        << escaped(title) << "</title><style>" << style << "</style></head><body>\n<header><h1>"
-        << escaped(title) << "</h1><div class=\"counts\">";
+        << markup_escaped(title) << "</title><style>" << style
+        << "</style></head><body>\n<header><h1>" << markup_escaped(title)
+        << "</h1><div class=\"counts\">";
     for (Verdict v : {Verdict::file_error, Verdict::mismatch, Verdict::failure, Verdict::warning,
                       Verdict::pass})
         if (counts[int(v)])
@@ -286,7 +265,7 @@ std::string check_report_html(const GoldenCheckRun& run, const ReportContext& co
                 << verdict_name(v) << "</span>";
     if (!run.orphans.empty())
         out << "<span class=\"badge warning\">" << run.orphans.size() << " ORPHAN</span>";
-    out << "</div><p class=\"meta\">golden folder " << escaped(context.golden_dir.string())
+    out << "</div><p class=\"meta\">golden folder " << markup_escaped(context.golden_dir.string())
         << " · brougham " << version << " · threads "
         << (context.threads ? std::to_string(context.threads) : std::string("all"))
         << (context.update ? " · --update" : "")
@@ -295,7 +274,7 @@ std::string check_report_html(const GoldenCheckRun& run, const ReportContext& co
     for (const SceneCheck* s : scenes_worst_first(run)) write_scene(out, *s);
     if (!run.orphans.empty()) {
         out << "<section class=\"orphans\"><h2>Orphan goldens (no scene of that name)</h2><ul>";
-        for (const auto& o : run.orphans) out << "<li>" << escaped(o.string()) << "</li>";
+        for (const auto& o : run.orphans) out << "<li>" << markup_escaped(o.string()) << "</li>";
         out << "</ul></section>\n";
     }
     out << "</main><script>" << script << "</script></body></html>\n";

@@ -5,36 +5,11 @@
 #include <cstdio>
 #include <sstream>
 
+#include "markup_escape.hpp"
+
 namespace brougham {
 
 namespace {
-
-std::string xml_escaped(const std::string& text) {
-    std::string out;
-    for (char ch : text) {
-        switch (ch) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        default:
-            // XML 1.0 allows no other control characters.
-            if (static_cast<unsigned char>(ch) < 0x20 && ch != '\n' && ch != '\t')
-                out += '?';
-            else
-                out += ch;
-        }
-    }
-    return out;
-}
 
 std::string seconds(double s) {
     char buffer[32];
@@ -69,21 +44,22 @@ std::string check_report_junit(const GoldenCheckRun& run) {
                        describe_comparison(g, s.thresholds) + "\n";
         for (const std::string& w : s.warnings) details += "warning: " + w + "\n";
 
-        out << "    <testcase classname=\"golden\" name=\"" << xml_escaped(s.stem) << "\" file=\""
-            << xml_escaped(s.scene_file.string()) << "\" time=\"" << seconds(s.seconds) << "\">\n";
+        out << "    <testcase classname=\"golden\" name=\"" << markup_escaped(s.stem)
+            << "\" file=\"" << markup_escaped(s.scene_file.string()) << "\" time=\""
+            << seconds(s.seconds) << "\">\n";
         const std::string first_line = details.substr(0, details.find('\n'));
         if (s.verdict == Verdict::file_error)
-            out << "      <error type=\"FILE ERROR\" message=\"" << xml_escaped(first_line) << "\">"
-                << xml_escaped(details) << "</error>\n";
+            out << "      <error type=\"FILE ERROR\" message=\"" << markup_escaped(first_line)
+                << "\">" << markup_escaped(details) << "</error>\n";
         else if (int(s.verdict) >= int(Verdict::failure))
             out << "      <failure type=\"" << verdict_name(s.verdict) << "\" message=\""
-                << xml_escaped(first_line) << "\">" << xml_escaped(details) << "</failure>\n";
-        out << "      <system-out>" << xml_escaped(details) << "</system-out>\n"
+                << markup_escaped(first_line) << "\">" << markup_escaped(details) << "</failure>\n";
+        out << "      <system-out>" << markup_escaped(details) << "</system-out>\n"
             << "    </testcase>\n";
     }
     out << "    <system-out>";
     for (const auto& o : run.orphans)
-        out << "orphan golden (no scene of that name): " << xml_escaped(o.string()) << "\n";
+        out << "orphan golden (no scene of that name): " << markup_escaped(o.string()) << "\n";
     out << "</system-out>\n  </testsuite>\n</testsuites>\n";
     return out.str();
 }
