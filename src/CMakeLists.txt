@@ -13,7 +13,9 @@ target_include_directories(brougham_core PUBLIC
 target_compile_features(brougham_core PUBLIC cxx_std_20)
 # Determinism (DESIGN §6): no contraction into FMA, here and in consumers that instantiate the
 # header-only raster loop with their own shaders. No -ffast-math, no -march=native.
-target_compile_options(brougham_core PUBLIC -ffp-contract=off)
+# -fno-math-errno changes no result (sqrt is still the IEEE square root; only errno is not
+# set on a negative argument) but lets the 8-lane loops of the pixel stage vectorize a sqrt.
+target_compile_options(brougham_core PUBLIC -ffp-contract=off -fno-math-errno)
 target_link_libraries(brougham_core
   PUBLIC glm::glm TBB::tbb
   PRIVATE $<BUILD_INTERFACE:brougham_warnings> PkgConfig::OIIO PkgConfig::STB)

@@ -6,6 +6,7 @@
 #include "brougham/raster/tiled_rasterizer.hpp"
 
 #include <cstring>
+#include <optional>
 #include <random>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -85,6 +86,11 @@ struct RandomScene {
     raster::DrawSettings settings;
     int width, height, samples;
     bool lambert;
+    // Lambert's uniforms: 0–2 directional and 0–2 point lights (some inside the mesh, where
+    // fragments face away or sit at the light), an ambient term, and sometimes a Ka.
+    glm::mat4 world_from_object;
+    LightUniforms lights;
+    std::optional<glm::vec3> ambient_reflectance;
 };
 
 RandomScene make_scene(std::uint32_t seed) {
@@ -111,6 +117,16 @@ RandomScene make_scene(std::uint32_t seed) {
     s.settings.cull = raster::FaceCull(rng() % 3);
     s.settings.mirrored = transform.mirrors();
     s.lambert = rng() % 2;
+    s.world_from_object = world_from_object;
+    s.lights.ambient = glm::vec3(uniform(rng, 0, 0.2f));
+    for (int k = int(rng() % 3); k > 0; --k)
+        s.lights.directional.push_back(
+            {glm::normalize(glm::vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), 1.0f)),
+             {uniform(rng, 0, 1), uniform(rng, 0, 1), uniform(rng, 0, 1)}});
+    for (int k = int(rng() % 3); k > 0; --k)
+        s.lights.point.push_back({{uniform(rng, -2, 2), uniform(rng, -2, 2), uniform(rng, -2, 2)},
+                                  {uniform(rng, 0, 3), uniform(rng, 0, 3), uniform(rng, 0, 3)}});
+    if (rng() % 3 == 0) s.ambient_reflectance = glm::vec3(0.2f, 0.4f, 0.6f);
     return s;
 }
 
@@ -121,10 +137,8 @@ Framebuffer draw(const Rasterizer& rasterizer, const RandomScene& s) {
     raster::DrawStats stats;
     if (s.lambert) {
         LambertShader shader{
-            s.clip_from_object,
-            s.normal_matrix,
-            {0.7f, 0.6f, 0.5f},
-            {{0.05f, 0.05f, 0.05f}, {{glm::normalize(glm::vec3(0.3f, 1, 0.5f)), {1, 1, 1}}}, {}}};
+            s.clip_from_object, s.normal_matrix, {0.7f, 0.6f, 0.5f}, s.lights, s.world_from_object};
+        shader.maps.ambient_reflectance = s.ambient_reflectance;
         rasterizer.draw(s.mesh, shader, s.settings, fb, stats);
         rasterizer.draw(s.mesh, shader, s.settings, fb, stats); // a second pass tests depth ties
     } else {

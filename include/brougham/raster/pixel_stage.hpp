@@ -5,8 +5,13 @@
 //   shade once at the pixel centre → write colour, depth and object id of the samples that
 //   passed (nothing when the shader discards).
 // Both rasterizers call this with the same coverage mask, so they write the same bits.
+// shade_span_1x is the same stage for up to 8 adjacent pixels of one row at 1×: depth, the
+// depth test and the varyings are evaluated lane by lane with the very expressions of
+// shade_pixel (so each lane gets the same bits), in fixed-width loops the compiler vectorizes;
+// only the shader itself still runs one fragment at a time.
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <optional>
 
@@ -101,6 +106,71 @@ void shade_pixel(const S& shader, const SetupTriangle<N>& tri, int x, int y, std
         target.depths[first_sample + s] = depth[s];
         target.colors[first_sample + s] = *color;
         target.object_ids[first_sample + s] = settings.object_id;
+    }
+}
+
+// Pixels per span: one row of an 8×8 coverage block.
+inline constexpr int span_width = 8;
+
+// shade_pixel at 1× for pixels (x0 + i, y), i in [0, 8), whose bit i is set in `covered`.
+// Precondition: all 8 pixels lie inside the framebuffer row and inside the calling task's tile
+// (lanes that are not covered are still read, never written).
+template <Shader S, int N>
+void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
+                   std::uint32_t covered, const DrawSettings& settings, const RenderTarget& target,
+                   std::uint64_t& fragments) {
+    constexpr int W = span_width;
+    const std::size_t first = target.pixel(x0, y);
+    fragments += std::uint64_t(std::popcount(covered));
+    for (int i = 0; i < W; ++i) target.overdraw[first + std::size_t(i)] += (covered >> i) & 1u;
+
+    // Early depth test at the pixel centres (the 1× sample and shading point).
+    const float cy = float(y) + 0.5f;
+    float cx[W], depth[W];
+    for (int i = 0; i < W; ++i) cx[i] = float(x0 + i) + 0.5f;
+    for (int i = 0; i < W; ++i) depth[i] = depth_at(tri.depth, cx[i], cy);
+    std::uint32_t passed = 0;
+    for (int i = 0; i < W; ++i)
+        passed |= std::uint32_t(depth[i] < target.depths[first + std::size_t(i)]) << i;
+    passed &= covered;
+    if (!passed) return;
+
+    // The varyings of all lanes, as interpolate_fragment computes them for one.
+    using V = typename S::Varyings;
+    FragmentSpan<V> span;
+    const float dy = cy - tri.inv_w.ry;
+    float dx[W];
+    for (int i = 0; i < W; ++i) span.x[i] = cx[i];
+    for (int i = 0; i < W; ++i) dx[i] = cx[i] - tri.inv_w.rx;
+    for (int i = 0; i < W; ++i) span.inv_w[i] = tri.inv_w.at_offset(dx[i], dy);
+    for (int k = 0; k < N; ++k)
+        for (int i = 0; i < W; ++i)
+            span.varyings[k][i] = tri.varyings[k].at_offset(dx[i], dy) / span.inv_w[i];
+    span.y = cy;
+    span.front_facing = tri.front_facing;
+    span.lanes = passed;
+    span.varying_planes = tri.varyings.data();
+    span.inv_w_plane = &tri.inv_w;
+
+    SpanColors out;
+    if constexpr (SpanShader<S>) {
+        shader.fragment_span(span, out);
+        out.kept &= passed;
+    } else {
+        for (std::uint32_t lanes = passed; lanes != 0; lanes &= lanes - 1) {
+            const int i = std::countr_zero(lanes);
+            const std::optional<glm::vec4> color = shader.fragment(span.fragment(i));
+            if (!color) continue; // discarded: no depth, no colour
+            out.r[i] = color->r, out.g[i] = color->g, out.b[i] = color->b, out.a[i] = color->a;
+            out.kept |= 1u << i;
+        }
+    }
+    for (std::uint32_t lanes = out.kept; lanes != 0; lanes &= lanes - 1) {
+        const int i = std::countr_zero(lanes);
+        const std::size_t pixel = first + std::size_t(i);
+        target.depths[pixel] = depth[i];
+        target.colors[pixel] = {out.r[i], out.g[i], out.b[i], out.a[i]};
+        target.object_ids[pixel] = settings.object_id;
     }
 }
 

@@ -13,6 +13,7 @@
 // fragment, and a course exercise adds a shader without touching the rasterizer.
 
 #include <concepts>
+#include <cstdint>
 #include <cstring>
 #include <optional>
 #include <type_traits>
@@ -74,6 +75,47 @@ private:
     }
 };
 
+// Eight adjacent fragments of one triangle on one pixel row (1×), for shaders that also come
+// in an 8-lane form (see SpanShader). Component k of lane i is varyings[k][i]; only the lanes
+// whose bit is set in `lanes` are shaded.
+template <class V>
+struct FragmentSpan {
+    static constexpr int width = 8;
+    static constexpr int components = varying_count<V>;
+
+    float varyings[components > 0 ? components : 1][width];
+    float inv_w[width];
+    float x[width]; // shading points (x[i], y)
+    float y = 0;
+    bool front_facing = true;
+    std::uint32_t lanes = 0;
+    const Plane* varying_planes = nullptr;
+    const Plane* inv_w_plane = nullptr;
+
+    // Lane i as the one-fragment shader sees it: the same values, so the same bits.
+    Fragment<V> fragment(int i) const {
+        Fragment<V> f;
+        f.position = {x[i], y};
+        f.front_facing = front_facing;
+        f.inv_w_ = inv_w[i];
+        f.inv_w_plane_ = inv_w_plane;
+        f.varying_planes_ = varying_planes;
+        if constexpr (components > 0) {
+            float lane[components];
+            for (int k = 0; k < components; ++k) lane[k] = varyings[k][i];
+            std::memcpy(&f.varyings, lane, sizeof lane);
+        }
+        return f;
+    }
+};
+
+// What an 8-lane shader writes: per lane an RGBA colour, and which lanes it kept (a lane it
+// discards, or one not in FragmentSpan::lanes, has its bit clear).
+struct SpanColors {
+    float r[8], g[8], b[8], a[8];
+    std::uint32_t kept = 0;
+};
+
 template <class S>
 concept Shader = requires(const S& s, const VertexAttributes& a,
                           const Fragment<typename S::Varyings>& f) {
@@ -85,6 +127,16 @@ concept Shader = requires(const S& s, const VertexAttributes& a,
     { s.vertex(a) } -> std::same_as<ShadedVertex<typename S::Varyings>>;
     requires std::same_as<decltype(s.fragment(f)), glm::vec4> ||
         std::same_as<decltype(s.fragment(f)), std::optional<glm::vec4>>;
+};
+
+// A shader that also shades eight fragments at once. The contract: lane i of
+// fragment_span(span, out) gives exactly the bits fragment(span.fragment(i)) gives — the
+// reference rasterizer calls `fragment`, the tiled one `fragment_span`, and the bit-identity
+// tests hold them to it. Written as fixed-width loops over lanes that the compiler vectorizes.
+template <class S>
+concept SpanShader = Shader<S> &&
+    requires(const S& s, const FragmentSpan<typename S::Varyings>& span, SpanColors& out) {
+    { s.fragment_span(span, out) } -> std::same_as<void>;
 };
 
 } // namespace brougham::raster

@@ -178,7 +178,8 @@ private:
         const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
         const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
         if (target.samples == 1) {
-            rasterize_in_tile_1x(shader, tri, x_lo, y_lo, x_hi, y_hi, settings, target, fragments);
+            rasterize_in_tile_1x(shader, tri, tile.x0, x_lo, y_lo, x_hi, y_hi, settings, target,
+                                 fragments);
             return;
         }
         const std::uint32_t all_samples = (1u << target.samples) - 1;
@@ -206,36 +207,51 @@ private:
         }
     }
 
-    // The 1× path: the sample is the pixel centre. Blocks are classified from the edge
-    // functions' extremes over their pixel centres; a partial block gets its 64-bit coverage
-    // mask from 8-lane integer rows (raster/block_coverage.hpp); pixels are shaded in the
-    // reference's order within the block (row by row, left to right). Pixel order only matters
-    // within one triangle's fragments, which never overlap, so block order does not change bits.
+    // The 1× path: the sample is the pixel centre. Blocks are 8 pixels wide on the tile's own
+    // 8-pixel grid (tiles are 64 wide), so a block row never leaves the tile; they are
+    // classified from the edge functions' extremes over their pixel centres, and a partial
+    // block gets its 64-bit coverage mask from 8-lane integer rows (raster/block_coverage.hpp).
+    // Each block row goes to the pixel stage as one span (shade_span_1x); a block cut short by
+    // the framebuffer's right edge goes pixel by pixel. Pixel order only matters within one
+    // triangle's fragments, which never overlap, so block and lane order do not change bits.
     template <Shader S, int N>
-    static void rasterize_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, int x_lo,
-                                     int y_lo, int x_hi, int y_hi, const DrawSettings& settings,
-                                     const RenderTarget& target, std::uint64_t& fragments) {
+    static void rasterize_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, int tile_x0,
+                                     int x_lo, int y_lo, int x_hi, int y_hi,
+                                     const DrawSettings& settings, const RenderTarget& target,
+                                     std::uint64_t& fragments) {
         const TriangleEdges edges = TriangleEdges::of(tri);
+        const int first_bx = tile_x0 + ((x_lo - tile_x0) / block_size) * block_size;
         for (int by = y_lo; by <= y_hi; by += block_size) {
-            const int by1 = std::min(by + block_size - 1, y_hi);
-            for (int bx = x_lo; bx <= x_hi; bx += block_size) {
-                const int bx1 = std::min(bx + block_size - 1, x_hi);
-                const BlockCoverage coverage = edges.classify(bx, by, bx1, by1);
+            const int rows = std::min(block_size, y_hi - by + 1);
+            for (int bx = first_bx; bx <= x_hi; bx += block_size) {
+                const int columns = std::min(block_size, target.width - bx);
+                const BlockCoverage coverage =
+                    edges.classify(bx, by, bx + columns - 1, by + rows - 1);
                 if (coverage == BlockCoverage::none) continue;
-                if (coverage == BlockCoverage::full) {
-                    for (int y = by; y <= by1; ++y)
-                        for (int x = bx; x <= bx1; ++x)
-                            shade_pixel(shader, tri, x, y, 1u, settings, target, fragments);
-                    continue;
-                }
-                for (std::uint64_t mask = edges.coverage_1x(bx, by, bx1 - bx + 1, by1 - by + 1);
-                     mask != 0; mask &= mask - 1) {
-                    const int bit = std::countr_zero(mask);
-                    shade_pixel(shader, tri, bx + (bit & 7), by + (bit >> 3), 1u, settings, target,
-                                fragments);
+                const std::uint64_t mask = coverage == BlockCoverage::full
+                                               ? full_block_mask(columns, rows)
+                                               : edges.coverage_1x(bx, by, columns, rows);
+                for (int row = 0; row < rows; ++row) {
+                    const std::uint32_t span = std::uint32_t(mask >> (8 * row)) & 0xffu;
+                    if (span == 0) continue;
+                    if (columns == span_width) {
+                        shade_span_1x(shader, tri, bx, by + row, span, settings, target, fragments);
+                        continue;
+                    }
+                    for (std::uint32_t bits = span; bits != 0; bits &= bits - 1)
+                        shade_pixel(shader, tri, bx + std::countr_zero(bits), by + row, 1u,
+                                    settings, target, fragments);
                 }
             }
         }
+    }
+
+    // The coverage mask of a fully covered block of columns × rows pixels.
+    static std::uint64_t full_block_mask(int columns, int rows) {
+        const std::uint64_t row_bits = (std::uint64_t(1) << columns) - 1;
+        std::uint64_t mask = 0;
+        for (int row = 0; row < rows; ++row) mask |= row_bits << (8 * row);
+        return mask;
     }
 
     mutable tbb::task_arena arena_;

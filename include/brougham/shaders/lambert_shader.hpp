@@ -5,7 +5,9 @@
 // face (drawn when culling is off) is lit as seen from its own side.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -46,6 +48,85 @@ struct LambertShader {
         glm::vec3 color = surface->albedo * light;
         if (maps.ambient_reflectance) color += surface->ambient_reflectance * lights.ambient;
         return glm::vec4(color, 1.0f);
+    }
+
+    // The same shader on eight fragments (raster::SpanShader): `fragment`'s operations, in its
+    // order, one lane per float — so each lane has fragment's bits. Materials with maps or a
+    // cut-out take `fragment` lane by lane.
+    void fragment_span(const raster::FragmentSpan<Varyings>& s, raster::SpanColors& out) const {
+        constexpr int W = raster::FragmentSpan<Varyings>::width;
+        if (maps.alpha_tested()) {
+            shade_lanes_one_by_one(s, out);
+            return;
+        }
+        const auto& v = s.varyings;
+        constexpr int P = 0, Nrm = 3, C = 8; // float indices of world_position, normal, colour
+        // facing_normal: normal / length(normal), zero stays zero, flipped for a back face.
+        float nx[W], ny[W], nz[W];
+        for (int i = 0; i < W; ++i) {
+            const float x = v[Nrm][i], y = v[Nrm + 1][i], z = v[Nrm + 2][i];
+            const float length = std::sqrt((x * x + y * y) + z * z);
+            const bool nonzero = length > 0;
+            nx[i] = nonzero ? x / length : 0.0f;
+            ny[i] = nonzero ? y / length : 0.0f;
+            nz[i] = nonzero ? z / length : 0.0f;
+        }
+        if (!s.front_facing)
+            for (int i = 0; i < W; ++i) nx[i] = -nx[i], ny[i] = -ny[i], nz[i] = -nz[i];
+
+        const glm::vec3 start = maps.ambient_reflectance ? glm::vec3(0) : lights.ambient;
+        float lr[W], lg[W], lb[W];
+        for (int i = 0; i < W; ++i) lr[i] = start.r, lg[i] = start.g, lb[i] = start.b;
+        for (const DirectionalLightUniform& l : lights.directional)
+            for (int i = 0; i < W; ++i) {
+                const float d =
+                    (nx[i] * l.to_light.x + ny[i] * l.to_light.y) + nz[i] * l.to_light.z;
+                const float m = 0.0f < d ? d : 0.0f; // std::max(0.0f, d)
+                lr[i] += m * l.radiance.r, lg[i] += m * l.radiance.g, lb[i] += m * l.radiance.b;
+            }
+        for (const PointLightUniform& l : lights.point)
+            for (int i = 0; i < W; ++i) {
+                const float ox = l.position.x - v[P][i], oy = l.position.y - v[P + 1][i],
+                            oz = l.position.z - v[P + 2][i];
+                const float d2 = (ox * ox + oy * oy) + oz * oz;
+                const float distance = std::sqrt(d2);
+                const float d =
+                    (nx[i] * (ox / distance) + ny[i] * (oy / distance)) + nz[i] * (oz / distance);
+                const float m = 0.0f < d ? d : 0.0f;
+                const bool lit = d2 > 0.0f; // a point at the light receives nothing
+                lr[i] = lit ? lr[i] + m * (l.intensity.r / d2) : lr[i];
+                lg[i] = lit ? lg[i] + m * (l.intensity.g / d2) : lg[i];
+                lb[i] = lit ? lb[i] + m * (l.intensity.b / d2) : lb[i];
+            }
+        // albedo = Kd · vertex colour (· a white texel, which changes no bit).
+        for (int i = 0; i < W; ++i) {
+            out.r[i] = (albedo.r * v[C][i]) * lr[i];
+            out.g[i] = (albedo.g * v[C + 1][i]) * lg[i];
+            out.b[i] = (albedo.b * v[C + 2][i]) * lb[i];
+            out.a[i] = 1.0f;
+        }
+        if (maps.ambient_reflectance) {
+            const glm::vec3 ka = *maps.ambient_reflectance, ambient = lights.ambient;
+            for (int i = 0; i < W; ++i) {
+                out.r[i] += (ka.r * v[C][i]) * ambient.r;
+                out.g[i] += (ka.g * v[C + 1][i]) * ambient.g;
+                out.b[i] += (ka.b * v[C + 2][i]) * ambient.b;
+            }
+        }
+        out.kept = s.lanes;
+    }
+
+private:
+    void shade_lanes_one_by_one(const raster::FragmentSpan<Varyings>& s,
+                                raster::SpanColors& out) const {
+        out.kept = 0;
+        for (std::uint32_t lanes = s.lanes; lanes != 0; lanes &= lanes - 1) {
+            const int i = std::countr_zero(lanes);
+            const std::optional<glm::vec4> color = fragment(s.fragment(i));
+            if (!color) continue;
+            out.r[i] = color->r, out.g[i] = color->g, out.b[i] = color->b, out.a[i] = color->a;
+            out.kept |= 1u << i;
+        }
     }
 };
 
