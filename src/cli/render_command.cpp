@@ -12,11 +12,11 @@
 
 #include "brougham/animation.hpp"
 #include "brougham/debug_views.hpp"
+#include "brougham/frame_render.hpp"
 #include "brougham/frame_sequence.hpp"
 #include "brougham/image_io.hpp"
 #include "brougham/memory_budget.hpp"
 #include "brougham/mesh_cache.hpp"
-#include "brougham/resolve.hpp"
 #include "brougham/scene.hpp"
 #include "brougham/scene_assets.hpp"
 #include "brougham/scene_renderer.hpp"
@@ -210,14 +210,11 @@ int run_render(const RenderOptions& options) {
             continue;
         }
         auto phase = std::chrono::steady_clock::now();
-        const Scene posed = scene_at_frame(scene, frame);
-        render_view(options.view, posed, assets, settings, fb, stats);
+        const Scene posed = draw_frame(options.view, scene, assets, settings, frame, fb, stats);
         ms["draw"] += ms_since(phase);
 
         phase = std::chrono::steady_clock::now();
-        resolve_framebuffer(fb, posed.camera, image, settings.threads);
-        image.exposure = scene.image.exposure;
-        image.scene_path = scene.file.string();
+        resolve_frame(fb, posed, image, settings.threads);
         ms["resolve"] += ms_since(phase);
 
         phase = std::chrono::steady_clock::now();

@@ -1,0 +1,22 @@
+#include "brougham/frame_render.hpp"
+
+#include "brougham/animation.hpp"
+#include "brougham/resolve.hpp"
+
+namespace brougham {
+
+Scene draw_frame(View view, const Scene& scene, const SceneAssets& assets,
+                 const RenderSettings& settings, int frame, Framebuffer& fb,
+                 raster::DrawStats& stats) {
+    Scene posed = scene_at_frame(scene, frame);
+    render_view(view, posed, assets, settings, fb, stats);
+    return posed;
+}
+
+void resolve_frame(const Framebuffer& fb, const Scene& posed, Image& image, int threads) {
+    resolve_framebuffer(fb, posed.camera, image, threads);
+    image.exposure = posed.image.exposure;
+    image.scene_path = posed.file.string();
+}
+
+} // namespace brougham
