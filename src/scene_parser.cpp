@@ -1,5 +1,6 @@
 #include "brougham/scene.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -188,7 +189,14 @@ GoldenTolerances read_test(const TableReader& root,
         if (!frames)
             table->fail("frames",
                         "expected an array of frame numbers (got " + toml_type_name(*node) + ")");
-        const int last = animation ? animation->frames - 1 : 0;
+        // A still scene is checked at frame 0 without the key; an empty list or a frame listed
+        // twice would compare nothing or one golden twice.
+        if (!animation)
+            table->fail("frames", "the scene has no [animation] table (a still scene is checked "
+                                  "at frame 0; leave out frames)");
+        if (frames->empty())
+            table->fail("frames", "lists no frames (leave it out to check frame 0)");
+        const int last = animation->frames - 1;
         for (const toml::node& element : *frames) {
             const std::int64_t frame = table->reader().integer(element, table->key("frames"));
             if (frame < 0 || frame > last)
@@ -196,6 +204,9 @@ GoldenTolerances read_test(const TableReader& root,
                                      "frame " + std::to_string(frame) +
                                          " is outside the animation (0 to " + std::to_string(last) +
                                          ")");
+            if (std::find(test.frames.begin(), test.frames.end(), frame) != test.frames.end())
+                table->reader().fail(element, table->key("frames"),
+                                     "frame " + std::to_string(frame) + " is listed twice");
             test.frames.push_back(static_cast<int>(frame));
         }
     }

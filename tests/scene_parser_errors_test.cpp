@@ -182,6 +182,15 @@ const MalformedScene malformed_scenes[] = {
     {"TestFrameBeyondAnimation",
      CAMERA OBJECT "[animation]\nframes = 10\n[test]\nframes = [0, 10]\n",
      "scene.toml:9:14: test.frames: frame 10 is outside the animation (0 to 9)"},
+    {"TestFramesWithoutAnimation", CAMERA OBJECT "[test]\nframes = [0, 3]\n",
+     "scene.toml:7:10: test.frames: the scene has no [animation] table (a still scene is "
+     "checked at frame 0; leave out frames)"},
+    {"TestFramesEmpty", CAMERA OBJECT "[animation]\nframes = 10\n[test]\nframes = []\n",
+     "scene.toml:9:10: test.frames: lists no frames (leave it out to check frame 0)"},
+    {"TestFrameListedTwice", CAMERA OBJECT "[animation]\nframes = 10\n[test]\nframes = [4, 0, 4]\n",
+     "scene.toml:9:17: test.frames: frame 4 is listed twice"},
+    {"TestFrameNegative", CAMERA OBJECT "[animation]\nframes = 10\n[test]\nframes = [-1]\n",
+     "scene.toml:9:11: test.frames: frame -1 is outside the animation (0 to 9)"},
     {"UnknownKeyInKeyframe", CAMERA OBJECT "[[object.keyframe]]\ntime = 0\nangle = 3\n",
      "scene.toml:8:1: unknown key 'angle' in [[object.keyframe]] (known keys: time, position, "
      "orientation, scale)"},
