@@ -178,14 +178,14 @@ void write_stats(std::ostringstream& out, const GoldenComparison& g, const Compa
 
 void write_scene(std::ostringstream& out, const SceneCheck& s) {
     const bool fold = s.verdict == Verdict::pass;
-    const std::string search = s.stem + " " + s.scene_file.string() + " " + verdict_name(s.verdict);
+    const std::string search = s.name + " " + s.scene_file.string() + " " + verdict_name(s.verdict);
     std::string lower = search;
     std::transform(lower.begin(), lower.end(), lower.begin(),
                    [](unsigned char ch) { return char(std::tolower(ch)); });
     out << "<details class=\"scene " << verdict_class(s.verdict) << "\" data-verdict=\""
         << verdict_name(s.verdict) << "\" data-severity=\"" << int(s.verdict) << "\" data-name=\""
-        << markup_escaped(s.stem) << "\" data-search=\"" << markup_escaped(lower) << "\""
-        << (fold ? "" : " open") << "><summary>" << badge(s.verdict) << markup_escaped(s.stem)
+        << markup_escaped(s.name) << "\" data-search=\"" << markup_escaped(lower) << "\""
+        << (fold ? "" : " open") << "><summary>" << badge(s.verdict) << markup_escaped(s.name)
         << "<span class=\"path\">" << markup_escaped(s.scene_file.string()) << "</span>";
     if (fold && !s.comparisons.empty())
         out << "<span class=\"line\">"
@@ -249,8 +249,10 @@ std::string check_report_html(const GoldenCheckRun& run, const ReportContext& co
     for (const SceneCheck& s : run.scenes) ++counts[int(s.verdict)];
     std::string title = "brougham check: ";
     const int bad = counts[2] + counts[3] + counts[4];
-    title += bad ? std::to_string(bad) + " failing of " + std::to_string(run.scenes.size())
-                 : "all " + std::to_string(run.scenes.size()) + " scenes pass";
+    // A scene checked at several frames counts once per frame: "cases" then.
+    const std::string unit = run.scene_count() == run.scenes.size() ? " scenes" : " cases";
+    title += bad ? std::to_string(bad) + " failing of " + std::to_string(run.scenes.size()) + unit
+                 : "all " + std::to_string(run.scenes.size()) + unit + " pass";
 
     std::ostringstream out;
     out << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
@@ -273,7 +275,8 @@ std::string check_report_html(const GoldenCheckRun& run, const ReportContext& co
            "verdict…\" aria-label=\"filter\"></header>\n<main>\n";
     for (const SceneCheck* s : scenes_worst_first(run)) write_scene(out, *s);
     if (!run.orphans.empty()) {
-        out << "<section class=\"orphans\"><h2>Orphan goldens (no scene of that name)</h2><ul>";
+        out << "<section class=\"orphans\"><h2>Orphan goldens (no checked scene or frame uses "
+               "them)</h2><ul>";
         for (const auto& o : run.orphans) out << "<li>" << markup_escaped(o.string()) << "</li>";
         out << "</ul></section>\n";
     }

@@ -44,7 +44,7 @@ std::string check_report_junit(const GoldenCheckRun& run) {
                        describe_comparison(g, s.thresholds) + "\n";
         for (const std::string& w : s.warnings) details += "warning: " + w + "\n";
 
-        out << "    <testcase classname=\"golden\" name=\"" << markup_escaped(s.stem)
+        out << "    <testcase classname=\"golden\" name=\"" << markup_escaped(s.name)
             << "\" file=\"" << markup_escaped(s.scene_file.string()) << "\" time=\""
             << seconds(s.seconds) << "\">\n";
         const std::string first_line = details.substr(0, details.find('\n'));
@@ -59,7 +59,8 @@ std::string check_report_junit(const GoldenCheckRun& run) {
     }
     out << "    <system-out>";
     for (const auto& o : run.orphans)
-        out << "orphan golden (no scene of that name): " << markup_escaped(o.string()) << "\n";
+        out << "orphan golden (no checked scene or frame uses it): " << markup_escaped(o.string())
+            << "\n";
     out << "</system-out>\n  </testsuite>\n</testsuites>\n";
     return out.str();
 }

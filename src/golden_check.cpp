@@ -15,9 +15,9 @@
 
 #include "brougham/atomic_file.hpp"
 #include "brougham/diagnostics.hpp"
+#include "brougham/frame_render.hpp"
 #include "brougham/image_io.hpp"
 #include "brougham/mesh_cache.hpp"
-#include "brougham/resolve.hpp"
 #include "brougham/scene_assets.hpp"
 #include "brougham/scene_renderer.hpp"
 
@@ -87,20 +87,15 @@ std::string golden_display_png(const FloatImage& golden, const fs::path& golden_
     return file_bytes(scratch_png);
 }
 
+// The frame as `brougham render --frames <frame>` draws it (frame_render.hpp).
 Image render_frame(const Scene& scene, const SceneAssets& assets, int frame, int threads) {
-    // Animation is not implemented yet: only frame 0 (the scene as written) can be rendered.
-    if (frame != 0)
-        throw Error(scene.file.string() + ": [test] frames: frame " + std::to_string(frame) +
-                    " cannot be rendered yet (animation is not implemented); check frame 0");
     RenderSettings settings;
     settings.threads = threads;
     Framebuffer fb = make_framebuffer(scene);
     raster::DrawStats stats;
-    render_scene(scene, assets, settings, fb, stats);
+    const Scene posed = draw_frame(View::shaded, scene, assets, settings, frame, fb, stats);
     Image image;
-    resolve_framebuffer(fb, scene.camera, image, threads);
-    image.exposure = scene.image.exposure;
-    image.scene_path = scene.file.string();
+    resolve_frame(fb, posed, image, threads);
     return image;
 }
 
@@ -219,31 +214,55 @@ void check_frame(const FrameContext& c, const SceneAssets& assets, const std::st
     for (GoldenComparison& g : comparisons) check.comparisons.push_back(std::move(g));
 }
 
-SceneCheck check_scene(const fs::path& scene_file, const GoldenCheckOptions& options,
-                       MeshCache& cache, const fs::path& scratch, GoldenCheckRun& run) {
-    const auto start = std::chrono::steady_clock::now();
-    SceneCheck check;
-    check.scene_file = scene_file;
-    check.stem = scene_file.stem().string();
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Appends the scene's cases to run.scenes: one per checked frame, or one FILE ERROR named
+// after the stem when the scene cannot be parsed or loaded. A frame that cannot be rendered
+// is that frame's FILE ERROR; the other frames are still checked.
+void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options, MeshCache& cache,
+                 const fs::path& scratch, GoldenCheckRun& run) {
+    auto start = std::chrono::steady_clock::now();
+    SceneCheck first;
+    first.scene_file = scene_file;
+    first.stem = scene_file.stem().string();
+    first.name = first.stem;
     try {
         Diagnostics diagnostics;
         const Scene scene = parse_scene_file(scene_file, diagnostics);
-        check.thresholds = thresholds_for(scene.test);
-        check.custom_thresholds =
+        first.thresholds = thresholds_for(scene.test);
+        first.custom_thresholds =
             scene.test.fail || scene.test.fail_percent || scene.test.hard_fail || scene.test.warn;
         const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
-        check.warnings = diagnostics.warnings();
-        const FrameContext context{scene, options, check.thresholds, scratch, run};
-        for (int frame : checked_frames(scene))
-            check_frame(context, assets, check.stem, frame, check);
-        for (const GoldenComparison& g : check.comparisons)
-            if (int(g.result.verdict) > int(check.verdict)) check.verdict = g.result.verdict;
+        first.warnings = diagnostics.warnings();
+        const FrameContext context{scene, options, first.thresholds, scratch, run};
+        bool is_first = true;
+        for (int frame : checked_frames(scene)) {
+            SceneCheck check = first;
+            if (!is_first) check.warnings.clear(); // the scene's warnings, reported once
+            is_first = false;
+            check.frame = frame;
+            check.name = golden_base_name(scene, check.stem, frame);
+            try {
+                check_frame(context, assets, check.stem, frame, check);
+                for (const GoldenComparison& g : check.comparisons)
+                    if (int(g.result.verdict) > int(check.verdict))
+                        check.verdict = g.result.verdict;
+            } catch (const std::exception& e) {
+                check.verdict = Verdict::file_error;
+                check.error = e.what();
+            }
+            check.seconds = seconds_since(start);
+            start = std::chrono::steady_clock::now();
+            run.scenes.push_back(std::move(check));
+        }
     } catch (const std::exception& e) {
-        check.verdict = Verdict::file_error;
-        check.error = e.what();
+        first.verdict = Verdict::file_error;
+        first.error = e.what();
+        first.seconds = seconds_since(start);
+        run.scenes.push_back(std::move(first));
     }
-    check.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return check;
 }
 
 bool all_digits(const std::string& s) {
@@ -258,6 +277,13 @@ Verdict GoldenCheckRun::worst() const {
     for (const SceneCheck& s : scenes)
         if (int(s.verdict) > int(worst)) worst = s.verdict;
     return worst;
+}
+
+std::size_t GoldenCheckRun::scene_count() const {
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < scenes.size(); ++i)
+        count += i == 0 || scenes[i].scene_file != scenes[i - 1].scene_file;
+    return count;
 }
 
 std::vector<fs::path> expand_scene_arguments(const std::vector<fs::path>& arguments) {
@@ -303,16 +329,29 @@ std::string golden_base_name(const Scene& scene, const std::string& stem, int fr
 
 std::vector<fs::path> find_orphan_goldens(const fs::path& golden_dir,
                                           const std::vector<fs::path>& scene_files) {
-    std::set<std::string> stems;
+    std::set<fs::path> scenes(scene_files.begin(), scene_files.end());
     std::set<fs::path> folders;
-    for (const fs::path& scene : scene_files) {
-        stems.insert(scene.stem().string());
+    for (const fs::path& scene : scene_files)
         folders.insert(scene.parent_path().empty() ? fs::path(".") : scene.parent_path());
-    }
     std::error_code ec;
     for (const fs::path& folder : folders)
         for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec))
-            if (entry.path().extension() == ".toml") stems.insert(entry.path().stem().string());
+            if (entry.path().extension() == ".toml") scenes.insert(entry.path());
+
+    // The golden names each scene's checks use; a scene that does not parse (its frames are
+    // unknown) keeps every <stem> and <stem>.<frame>.
+    std::set<std::string> names, unparsed_stems;
+    for (const fs::path& scene_file : scenes) {
+        const std::string stem = scene_file.stem().string();
+        try {
+            Diagnostics ignored;
+            const Scene scene = parse_scene_file(scene_file, ignored);
+            for (int frame : checked_frames(scene))
+                names.insert(golden_base_name(scene, stem, frame));
+        } catch (const std::exception&) {
+            unparsed_stems.insert(stem);
+        }
+    }
 
     std::vector<fs::path> orphans;
     for (const fs::directory_entry& entry : fs::directory_iterator(golden_dir, ec)) {
@@ -323,9 +362,10 @@ std::vector<fs::path> find_orphan_goldens(const fs::path& golden_dir,
             continue;
         const std::string base = p.stem().string();
         const std::size_t dot = base.rfind('.');
-        const bool framed = dot != std::string::npos && all_digits(base.substr(dot + 1)) &&
-                            stems.contains(base.substr(0, dot));
-        if (!stems.contains(base) && !framed) orphans.push_back(p);
+        const bool unparsed_frame = dot != std::string::npos && all_digits(base.substr(dot + 1)) &&
+                                    unparsed_stems.contains(base.substr(0, dot));
+        if (!names.contains(base) && !unparsed_stems.contains(base) && !unparsed_frame)
+            orphans.push_back(p);
     }
     std::sort(orphans.begin(), orphans.end());
     return orphans;
@@ -341,7 +381,7 @@ GoldenCheckRun run_golden_check(const std::vector<fs::path>& scene_files,
     MeshCache cache;
     for (std::size_t i = 0; i < scene_files.size(); ++i) {
         if (options.progress) options.progress(i, scene_files.size(), scene_files[i].stem());
-        run.scenes.push_back(check_scene(scene_files[i], options, cache, scratch.path(), run));
+        check_scene(scene_files[i], options, cache, scratch.path(), run);
     }
     if (options.progress) options.progress(scene_files.size(), scene_files.size(), "");
     run.orphans = find_orphan_goldens(options.golden_dir, scene_files);

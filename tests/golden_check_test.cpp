@@ -180,11 +180,16 @@ TEST(CheckCommand, UpdateRewritesOnlyFailingAndNewGoldensOneLineEach) {
 TEST(CheckCommand, OrphanGoldensAreListedWithoutChangingTheVerdict) {
     CheckFixture f({}, {"kept"});
     fs::copy_file(f.golden / "kept.png", f.golden / "retired.png");
-    fs::copy_file(f.golden / "kept.png", f.golden / "kept.3.png"); // a frame golden: not orphan
+    // `kept` has no [test] frames: a frame golden of it would never be compared.
+    fs::copy_file(f.golden / "kept.png", f.golden / "kept.3.png");
     const ProcessResult run = run_brougham(f.dir, "check " + f.args());
     EXPECT_EQ(run.exit_code, 0) << run.out;
-    EXPECT_EQ(count_lines_starting(run.out, "orphan: "), 1) << run.out;
-    EXPECT_NE(run.out.find("orphan: " + (f.golden / "retired.png").string()), std::string::npos);
+    EXPECT_EQ(count_lines_starting(run.out, "orphan: "), 2) << run.out;
+    EXPECT_NE(run.out.find("orphan: " + (f.golden / "retired.png").string() +
+                           " (no scene beside the checked scenes compares a golden of that name)"),
+              std::string::npos)
+        << run.out;
+    EXPECT_NE(run.out.find("orphan: " + (f.golden / "kept.3.png").string()), std::string::npos);
     EXPECT_NE(read_file(f.report / "index.html").find("retired.png"), std::string::npos);
     EXPECT_NE(read_file(f.report / "junit.xml").find("retired.png"), std::string::npos);
 }

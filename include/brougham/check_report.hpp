@@ -11,7 +11,10 @@
 // Orphan goldens are listed. Each scene is a `<section class="scene" data-verdict=…
 // data-severity=…>` so tests (and people's own scripts) can read the page.
 //
-// JUnit (`junit.xml`): one <testcase classname="golden" name="<stem>"> per scene; FAILURE and
+// Both list cases (golden_check.hpp): a scene checked at several frames is one section and one
+// test case per frame, named <stem>.<frame>; otherwise one per scene, named <stem>.
+//
+// JUnit (`junit.xml`): one <testcase classname="golden" name="<case name>"> per case; FAILURE and
 // MISMATCH are <failure>, FILE ERROR is <error>, a WARNING passes and says so in <system-out>;
 // orphans are listed in the suite's <system-out>.
 

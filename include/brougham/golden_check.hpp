@@ -2,15 +2,19 @@
 // Golden-image checking: render scenes and compare them with their goldens (DESIGN §6, the
 // library behind `brougham check`; docs in tests/README.md).
 //
-// For each scene, for each checked frame (frame 0, or the frames `[test] frames` lists), the
-// goldens are the files present among
+// Each scene is checked at frame 0, or at each frame its `[test] frames` lists; every checked
+// frame is one *case* (a SceneCheck), drawn exactly as `brougham render --frames <frame>`
+// draws it (frame_render.hpp: the scene posed at that frame, a spin advanced from frame 0).
+// A case's goldens are the files present among
 //     <golden>/<stem>.png  and  <golden>/<stem>.exr          (no `[test] frames`)
 //     <golden>/<stem>.<frame>.png  and  .exr                 (with `[test] frames`)
 // Each present golden is compared with a fresh render written in the same format (PNG: sRGB
 // 8-bit; EXR: linear R,G,B,A,Z) under the scene's `[test]` tolerances (else the compare
 // defaults). When neither file exists the PNG golden is reported *missing*, a FAILURE.
-// A scene's verdict is the worst of its comparisons; a scene that cannot be parsed, loaded
-// or rendered is a FILE ERROR.
+// A case's verdict is the worst of its comparisons; a frame that cannot be rendered is that
+// case's FILE ERROR, and a scene that cannot be parsed or loaded is one FILE ERROR case named
+// <stem>. `[test] frames` outside `[animation] frames`, or without `[animation]`, is a
+// parse error located at the key (scene-format.md).
 //
 // What is written, and where:
 //   - in the report folder, for each failing comparison (verdict ≥ FAILURE): the new image
@@ -22,8 +26,11 @@
 //     with the new render (its comparison then counts as PASS and `written` is set).
 // Every write is atomic (atomic_file.hpp). Nothing else is created or removed.
 //
-// An *orphan* is a .png/.exr file in the golden folder whose name is not `<stem>` or
-// `<stem>.<frame>` of a scene file (*.toml) in any folder the checked scenes come from.
+// An *orphan* is a .png/.exr file in the golden folder that no check of a scene file (*.toml)
+// in any folder the checked scenes come from would compare: for a scene without `[test]
+// frames` anything but <stem>, for one with it anything but <stem>.<frame> of a listed frame
+// (so `spin.png` beside a scene checking frames 0 and 12 is an orphan, and so is `spin.5.png`).
+// A scene file that does not parse keeps every <stem> and <stem>.<digits>.
 //
 // Deterministic: the renders are bit-identical for every thread count (DESIGN §2), so the
 // verdicts and the new images do not depend on `threads`.
@@ -59,16 +66,20 @@ struct GoldenComparison {
     bool failed() const { return int(result.verdict) >= int(Verdict::failure); }
 };
 
+// One case: a scene at one checked frame (see above).
 struct SceneCheck {
     std::filesystem::path scene_file;
-    std::string stem;               // the scene file's stem: the goldens' base name
+    std::string stem;               // the scene file's stem
+    std::string name;               // the case's name, its goldens' base name: <stem>, or
+                                    // <stem>.<frame> with `[test] frames`
+    int frame = 0;                  // the frame drawn
     CompareThresholds thresholds;   // the compare defaults with `[test]` applied
     bool custom_thresholds = false; // `[test]` set some tolerance
     std::vector<GoldenComparison> comparisons;
     Verdict verdict = Verdict::pass;   // worst comparison, or file_error
     std::string error;                 // why the scene could not be rendered (file_error)
-    std::vector<std::string> warnings; // from parsing and loading
-    double seconds = 0;                // render and compare time
+    std::vector<std::string> warnings; // from parsing and loading (on the scene's first case)
+    double seconds = 0;                // render and compare time (the first case: with loading)
     int width = 0, height = 0;
 };
 
@@ -82,11 +93,13 @@ struct GoldenCheckOptions {
 };
 
 struct GoldenCheckRun {
-    std::vector<SceneCheck> scenes;             // in the order given
+    std::vector<SceneCheck> scenes;             // the cases: scenes in the order given, each
+                                                // scene's frames in its `[test] frames` order
     std::vector<std::filesystem::path> orphans; // sorted
     std::vector<std::filesystem::path> written; // goldens written by `update`, in order
 
-    Verdict worst() const; // pass when there are no scenes
+    Verdict worst() const;           // pass when there are no scenes
+    std::size_t scene_count() const; // scene files checked (≤ scenes.size(), the cases)
 };
 
 // The scene files named by `arguments`: a file as given, a folder as every *.toml directly in

@@ -39,10 +39,12 @@ constexpr const char* footer =
   4 FILE ERROR (a scene that cannot be rendered, an unreadable golden, a golden
   folder that does not exist, a report folder that cannot be written),
   64 usage error (and --update when the CI environment variable is set).
-Goldens: DIR/<stem>.png and DIR/<stem>.exr (DIR/<stem>.<frame>.png with [test] frames).
+Goldens: DIR/<stem>.png and DIR/<stem>.exr; a scene with [test] frames = [...] is
+checked at each listed frame as `render --frames` draws it, against DIR/<stem>.<frame>.png
+(and .exr), each frame its own case in the report.
 Per-scene tolerances: [test] fail, fail_percent, hard_fail, warn in the scene file.
-The report folder gets index.html (self-contained) and junit.xml; failing scenes
-leave <stem>.new.png and <stem>.diff.png there for review.
+The report folder gets index.html (self-contained) and junit.xml; failing cases
+leave <stem>.new.png and <stem>.diff.png there for review (<stem>.<frame>.new.png ...).
 --update rewrites only failing and missing goldens, one line per golden written.)";
 
 bool stderr_is_terminal() {
@@ -67,14 +69,14 @@ bool same_folder(const fs::path& a, const fs::path& b) {
 void print_scene_lines(const SceneCheck& s) {
     for (const std::string& w : s.warnings) print_warning(w);
     if (!s.error.empty()) {
-        std::cout << verdict_name(s.verdict) << "  " << s.stem << ": " << s.error << '\n';
+        std::cout << verdict_name(s.verdict) << "  " << s.name << ": " << s.error << '\n';
         return;
     }
     for (const GoldenComparison& g : s.comparisons) {
         if (g.written)
             std::cout << "wrote " << g.golden.string() << '\n';
         else
-            std::cout << verdict_name(g.result.verdict) << "  " << s.stem << ": "
+            std::cout << verdict_name(g.result.verdict) << "  " << s.name << ": "
                       << describe_comparison(g, s.thresholds) << '\n';
     }
 }
@@ -82,8 +84,11 @@ void print_scene_lines(const SceneCheck& s) {
 std::string summary(const GoldenCheckRun& run) {
     int counts[5] = {};
     for (const SceneCheck& s : run.scenes) ++counts[int(s.verdict)];
-    std::string text =
-        std::to_string(run.scenes.size()) + " scene" + (run.scenes.size() == 1 ? "" : "s") + ":";
+    const std::size_t scenes = run.scene_count();
+    std::string text = std::to_string(scenes) + " scene" + (scenes == 1 ? "" : "s");
+    if (scenes != run.scenes.size()) // a scene checked at several frames: one case per frame
+        text += " (" + std::to_string(run.scenes.size()) + " cases)";
+    text += ":";
     bool first = true;
     for (Verdict v : {Verdict::pass, Verdict::warning, Verdict::failure, Verdict::mismatch,
                       Verdict::file_error})
@@ -142,8 +147,8 @@ int run_check(const CheckOptions& o) {
 
     for (const SceneCheck& s : run.scenes) print_scene_lines(s);
     for (const fs::path& orphan : run.orphans)
-        std::cout << "orphan: " << orphan.string() << " (no scene " << orphan.stem().string()
-                  << ".toml beside the checked scenes)\n";
+        std::cout << "orphan: " << orphan.string()
+                  << " (no scene beside the checked scenes compares a golden of that name)\n";
 
     ReportContext context;
     context.golden_dir = o.golden_dir;
