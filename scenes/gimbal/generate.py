@@ -136,6 +136,11 @@ fov_y = 32.0
 fps = {FPS}
 frames = {FRAMES}
 
+# `brougham check` guards the motion at the start, the middle (the gimbal-lock pose; it
+# renders identical to gimbal_midpoint.toml) and the end: goldens gimbal_lock.<frame>.png.
+[test]
+frames = [0, {FRAMES // 2}, {FRAMES - 1}]
+
 [[light]]
 type = "directional"
 direction = [-0.4, -1.0, -0.7]
