@@ -13,6 +13,13 @@ ResolvedMaterial resolve_material(const MeshMaterial* mtl, const MaterialOverrid
                                   TextureCache& textures, Diagnostics& diagnostics,
                                   const FileLoc& mesh_file, const FileLoc& scene_where) {
     ResolvedMaterial m;
+    // A `usemtl` name no MTL defines (reported by the loader): the default material, drawn
+    // with the checker unless the scene gives a texture.
+    const bool undefined = mtl && !mtl->defined;
+    if (undefined) {
+        m.name = mtl->name;
+        mtl = nullptr;
+    }
     if (mtl) {
         m.name = mtl->name;
         m.diffuse = mtl->diffuse;
@@ -38,6 +45,10 @@ ResolvedMaterial resolve_material(const MeshMaterial* mtl, const MaterialOverrid
         m.color_texture = load(*scene.texture, ColorSpace::srgb, scene_where);
     else if (mtl && !mtl->diffuse_texture.empty())
         m.color_texture = load(mtl->diffuse_texture, ColorSpace::srgb, mtl_referrer);
+    else if (undefined) {
+        m.color_texture = textures.fallback();
+        texture_failed = true;
+    }
     if (mtl && !mtl->alpha_texture.empty())
         m.alpha_texture = load(mtl->alpha_texture, ColorSpace::mask, mtl_referrer);
     if (m.alpha_texture == textures.fallback()) m.alpha_texture = nullptr; // keep it opaque

@@ -14,6 +14,8 @@
 
 #include <tiny_obj_loader.h>
 
+#include "obj_text.hpp"
+
 namespace brougham {
 namespace {
 
@@ -27,6 +29,7 @@ public:
     struct Source {
         std::size_t first = 0, end = 0; // materials [first, end) came from `file`
         fs::path file;
+        std::string name; // as the `mtllib` line gives it
     };
 
     explicit RecordingMaterialReader(const fs::path& obj_folder)
@@ -38,7 +41,7 @@ public:
                     std::string* err) override {
         const std::size_t before = materials->size();
         const bool found = MaterialFileReader::operator()(mtl_name, materials, names, warn, err);
-        if (found) sources.push_back({before, materials->size(), obj_folder_ / mtl_name});
+        if (found) sources.push_back({before, materials->size(), obj_folder_ / mtl_name, mtl_name});
         return found;
     }
 
@@ -198,36 +201,13 @@ struct ObjData {
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
     std::vector<RecordingMaterialReader::Source> material_sources;
+    std::vector<UsemtlName> usemtl; // smoothing group K is usemtl[K − 1] (obj_text.hpp)
     TinyobjWarnings warnings;
 };
 
-// The OBJ text with its `vw` (skin weight) lines emptied, line breaks kept so tinyobjloader's
-// line numbers stay right. brougham draws no skins, and tinyobjloader 2.0.0rc10 converts a
-// joint id to int without a range check (undefined behaviour for 1e30 or inf; found by
-// fuzz_obj, tests/fuzz/regressions/obj/).
-std::string without_skin_weights(const std::string& text) {
-    std::string out;
-    out.reserve(text.size());
-    std::size_t line = 0;
-    while (line < text.size()) {
-        std::size_t end = text.find('\n', line);
-        end = end == std::string::npos ? text.size() : end + 1; // keeps the '\n'
-        const std::size_t first = text.find_first_not_of(" \t", line);
-        const bool skin_weight = first != std::string::npos && first + 2 < end &&
-                                 text.compare(first, 2, "vw") == 0 &&
-                                 (text[first + 2] == ' ' || text[first + 2] == '\t');
-        if (skin_weight) {
-            if (text[end - 1] == '\n') out += '\n';
-        } else {
-            out.append(text, line, end - line);
-        }
-        line = end;
-    }
-    return out;
-}
-
 // Parse: tinyobjloader's LoadObj on a stream we opened ourselves (the same parser as
-// ObjReader::ParseFromFile), with a material reader that records where materials came from.
+// ObjReader::ParseFromFile) over the prepared text (obj_text.hpp), with a material reader that
+// records where materials came from.
 ObjData parse_obj(const fs::path& file) {
     const FileLoc where{file.string()};
     std::error_code ec;
@@ -238,8 +218,9 @@ ObjData parse_obj(const fs::path& file) {
         throw Error(where, exists ? "cannot open OBJ: permission denied or unreadable"
                                   : "cannot open OBJ: no such file");
     }
-    std::istringstream stream(without_skin_weights(
-        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>())));
+    PreparedObjText prepared = prepare_obj_text(
+        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    std::istringstream stream(std::move(prepared.text));
     fs::path folder = file.parent_path();
     if (folder.empty()) folder = ".";
     RecordingMaterialReader material_reader(folder);
@@ -254,6 +235,7 @@ ObjData parse_obj(const fs::path& file) {
                     "cannot parse OBJ: " + one_line(err));
     data.warnings = sort_warnings(warn + err); // err after success holds MTL complaints
     data.material_sources = std::move(material_reader.sources);
+    data.usemtl = std::move(prepared.usemtl);
     if (data.warnings.dropped_polygons > 0)
         throw Error(where, std::to_string(data.warnings.dropped_polygons) +
                                " polygon(s) with a position index out of range (file has " +
@@ -327,6 +309,40 @@ std::vector<MeshMaterial> convert_materials(const ObjData& data, const fs::path&
     return materials;
 }
 
+// Each `usemtl` name's material: the first of that name in `materials` (as tinyobjloader's own
+// lookup picks). A name no MTL defines is reported at its first `usemtl` line and gets a
+// placeholder (MeshMaterial::defined false), appended to `materials`.
+std::vector<int> usemtl_materials(const ObjData& data, std::vector<MeshMaterial>& materials,
+                                  const fs::path& file, Diagnostics& diagnostics) {
+    std::map<std::string, int> by_name;
+    for (std::size_t i = 0; i < materials.size(); ++i)
+        by_name.try_emplace(materials[i].name, static_cast<int>(i));
+    std::vector<int> ids;
+    ids.reserve(data.usemtl.size());
+    for (const UsemtlName& usemtl : data.usemtl) {
+        if (const auto found = by_name.find(usemtl.name); found != by_name.end()) {
+            ids.push_back(found->second);
+            continue;
+        }
+        std::string message = "usemtl '" + usemtl.name + "': ";
+        if (data.material_sources.empty()) {
+            message += "no such material (no MTL file was read)";
+        } else {
+            message += "no such material in ";
+            for (std::size_t i = 0; i < data.material_sources.size(); ++i)
+                message += (i == 0 ? "" : ", ") + data.material_sources[i].name;
+        }
+        if (!diagnostics.strict()) message += "; its faces are drawn as a magenta/black checker";
+        diagnostics.warn(FileLoc{file.string(), usemtl.first_line}, message);
+        MeshMaterial placeholder;
+        placeholder.name = usemtl.name;
+        placeholder.defined = false;
+        ids.push_back(static_cast<int>(materials.size()));
+        materials.push_back(std::move(placeholder));
+    }
+    return ids;
+}
+
 } // namespace
 
 Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
@@ -385,9 +401,12 @@ Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
                                     " face corners have no texture coordinate: they get (0, 0)");
     const bool use_colors = position_count > 0 && attrib.colors.size() == attrib.vertices.size();
 
-    // De-index: one vertex per distinct (position, normal, uv) triple, triangles in file order.
     Mesh mesh;
     mesh.path = file;
+    mesh.materials = convert_materials(data, file);
+    const std::vector<int> usemtl_ids = usemtl_materials(data, mesh.materials, file, diagnostics);
+
+    // De-index: one vertex per distinct (position, normal, uv) triple, triangles in file order.
     mesh.indices.reserve(corner_count);
     std::vector<int> triangle_materials;
     triangle_materials.reserve(corner_count / 3);
@@ -398,9 +417,11 @@ Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
         for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
             const std::size_t n = shape.mesh.num_face_vertices[f];
             if (corner + n > indices.size()) break;
-            int material = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
-            if (material < 0 || static_cast<std::size_t>(material) >= data.materials.size())
-                material = -1;
+            // The face's `usemtl`, carried as its smoothing group (obj_text.hpp); 0: none.
+            const std::size_t group =
+                f < shape.mesh.smoothing_group_ids.size() ? shape.mesh.smoothing_group_ids[f] : 0;
+            const int material =
+                group == 0 || group > usemtl_ids.size() ? -1 : usemtl_ids[group - 1];
             auto weld = [&](const tinyobj::index_t& c) {
                 return welder.weld({c.vertex_index, use_normals ? c.normal_index : -1,
                                     use_uvs ? c.texcoord_index : -1});
@@ -449,8 +470,7 @@ Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
         }
     }
 
-    // Materials and ranges: consecutive triangles with the same material merge.
-    mesh.materials = convert_materials(data, file);
+    // Material ranges: consecutive triangles with the same material merge.
     for (std::size_t t = 0; t < triangle_materials.size(); ++t) {
         if (mesh.material_ranges.empty() ||
             mesh.material_ranges.back().material != triangle_materials[t])

@@ -141,6 +141,31 @@ TEST(MaterialResolve, MissingMapKdWarnsNamingTheFileAndDrawsTheCheckerOnWhite) {
     EXPECT_THROW(resolve_material(&mtl, {}, strict_cache, strict, {}, {}), Error);
 }
 
+TEST(MaterialResolve, AnUndefinedUsemtlIsTheDefaultMaterialWithTheChecker) {
+    TextureCache cache;
+    Diagnostics diagnostics;
+    MeshMaterial undefined;
+    undefined.name = "nope";
+    undefined.defined = false;
+    const ResolvedMaterial m = resolve_material(&undefined, {}, cache, diagnostics, {}, {});
+    EXPECT_EQ(m.name, "nope");
+    EXPECT_EQ(m.shading, Shading::lambert);
+    EXPECT_EQ(m.color_texture, cache.fallback());
+    EXPECT_EQ(m.diffuse, glm::vec3(1.0f)); // the checker as it is
+    EXPECT_FALSE(m.ambient);
+    EXPECT_TRUE(diagnostics.warnings().empty()); // (the loader reported it, with its line)
+
+    // The scene's own texture wins over the checker, as over any map_Kd.
+    const fs::path dir = temp_dir("undefined");
+    write_white_png(dir / "scene.png");
+    MaterialOverride textured;
+    textured.texture = dir / "scene.png";
+    const ResolvedMaterial t = resolve_material(&undefined, textured, cache, diagnostics, {}, {});
+    ASSERT_NE(t.color_texture, nullptr);
+    EXPECT_NE(t.color_texture, cache.fallback());
+    EXPECT_EQ(t.diffuse, glm::vec3(1.0f));
+}
+
 // Two quads side by side in one OBJ, each half with its own material (sharing one texture),
 // one drawn with vertex colours; unlit and lit through the whole scene path.
 struct RenderedScene {
@@ -268,6 +293,69 @@ TEST(MaterialRanges, UnknownUsemtlAndMissingMtlWarnNamingTheObj) {
     for (const std::string& w : missing.warnings)
         mtl_named = mtl_named || w.find("absent.mtl") != std::string::npos;
     EXPECT_TRUE(mtl_named);
+}
+
+// One quad over the whole 32×16 image (unlit), its left half naming no material and its right
+// half `usemtl nope`, which no MTL defines; uv (0, 0)–(1, 1) over each half.
+const char* const undefined_usemtl_obj = R"(mtllib two.mtl
+v -2 -1 0
+v 0 -1 0
+v 0 1 0
+v -2 1 0
+v 2 -1 0
+v 2 1 0
+vt 0 0
+vt 1 0
+vt 1 1
+vt 0 1
+f 1/1 2/2 3/3 4/4
+usemtl nope
+f 2/1 5/2 6/3 3/4
+)";
+
+std::string unlit_scene(const std::string& material) {
+    return "[image]\nwidth = 32\nheight = 16\n[camera]\nposition = [0, 0, 5]\nlook_at = [0, 0, "
+           "0]\nprojection = \"orthographic\"\northo_height = 2.0\n[[object]]\nmesh = \"two.obj\"\n"
+           "material = { shading = \"unlit\"" +
+           material + " }\n";
+}
+
+TEST(MaterialRanges, FacesOfAnUndefinedUsemtlShowTheCheckerAndTheOthersTheirMaterial) {
+    const fs::path dir = temp_dir("undefined_usemtl");
+    write(dir / "two.obj", undefined_usemtl_obj);
+    write(dir / "two.mtl", two_mtl);
+    write_white_png(dir / "white.png");
+    const RenderedScene r = render(dir, unlit_scene(""));
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0], (dir / "two.obj").string() +
+                                 ":13: usemtl 'nope': no such material in two.mtl; its faces are "
+                                 "drawn as a magenta/black checker");
+    int magenta = 0, black = 0;
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 32; ++x) {
+            const glm::vec3 p = pixel(r.fb, x, y);
+            if (x < 16) {
+                EXPECT_EQ(p, glm::vec3(0.8f)) << x << ", " << y; // the default grey
+                continue;
+            }
+            magenta += p == glm::vec3(1, 0, 1);
+            black += p == glm::vec3(0, 0, 0);
+        }
+    EXPECT_GT(magenta, 32);
+    EXPECT_GT(black, 32);
+
+    // --strict: loading the scene's assets fails, naming the OBJ's line.
+    Diagnostics strict(true);
+    const Scene scene = parse_scene_text(unlit_scene(""), dir / "scene.toml", strict);
+    MeshCache meshes;
+    try {
+        load_scene_assets(scene, meshes, strict);
+        ADD_FAILURE() << "no error under --strict";
+    } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  (dir / "two.obj").string() +
+                      ":13: usemtl 'nope': no such material in two.mtl (an error under --strict)");
+    }
 }
 
 } // namespace

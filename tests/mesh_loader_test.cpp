@@ -276,9 +276,86 @@ TEST_F(MeshLoader, MissingMtlIsAWarningNamingTheFile) {
                                         "f 1 2 3\n");
     const Mesh m = load_obj(obj, d);
     EXPECT_EQ(m.triangle_count(), 1u);
-    EXPECT_EQ(m.material_ranges.at(0).material, -1);
-    ASSERT_FALSE(d.warnings().empty());
-    for (const std::string& w : d.warnings()) EXPECT_EQ(w.rfind(obj.string() + ": ", 0), 0u) << w;
+    // The face names a material that nothing defines: the placeholder, drawn as the checker.
+    ASSERT_EQ(m.materials.size(), 1u);
+    EXPECT_FALSE(m.materials[0].defined);
+    EXPECT_EQ(m.material_ranges.at(0).material, 0);
+    ASSERT_EQ(d.warnings().size(), 3u);
+    for (const std::string& w : d.warnings()) EXPECT_EQ(w.rfind(obj.string() + ":", 0), 0u) << w;
+    EXPECT_EQ(d.warnings()[2], obj.string() +
+                                   ":2: usemtl 'x': no such material (no MTL file was read); its "
+                                   "faces are drawn as a magenta/black checker");
+}
+
+// Lines 1–5 of the OBJs below: an MTL defining "red", one triangle, a face without usemtl.
+const char* const red_mtl = "newmtl red\nKd 1 0 0\n";
+const char* const three_positions = "mtllib looks.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+
+TEST_F(MeshLoader, UsemtlNamingNoMaterialIsReportedAtItsLineAndGetsAPlaceholder) {
+    write("looks.mtl", red_mtl);
+    // Smoothing groups (ignored) in between must not disturb the materials.
+    const fs::path obj = write("m.obj", std::string(three_positions) +
+                                            "s 1\nusemtl red\nf 1 2 3\ns off\nusemtl nope\n"
+                                            "f 1 2 3 \nf 1 2 3\nusemtl red\nf 1 2 3\n"
+                                            "usemtl nope\nf 1 2 3\n");
+    Diagnostics d;
+    const Mesh m = load_obj(obj, d);
+    ASSERT_EQ(d.warnings().size(), 1u);
+    EXPECT_EQ(d.warnings()[0], obj.string() + ":10: usemtl 'nope': no such material in looks.mtl; "
+                                              "its faces are drawn as a magenta/black checker");
+    ASSERT_EQ(m.materials.size(), 2u);
+    EXPECT_TRUE(m.materials[0].defined);
+    EXPECT_EQ(m.materials[1].name, "nope");
+    EXPECT_FALSE(m.materials[1].defined);
+    // No usemtl, red, nope ×2, red, nope.
+    ASSERT_EQ(m.material_ranges.size(), 5u);
+    const int expected[5][3] = {{0, 1, -1}, {1, 1, 0}, {2, 2, 1}, {4, 1, 0}, {5, 1, 1}};
+    for (int i = 0; i < 5; ++i) {
+        EXPECT_EQ(m.material_ranges[i].first_triangle, std::uint32_t(expected[i][0])) << i;
+        EXPECT_EQ(m.material_ranges[i].triangle_count, std::uint32_t(expected[i][1])) << i;
+        EXPECT_EQ(m.material_ranges[i].material, expected[i][2]) << i;
+    }
+
+    // --strict: an error at the same place, without the fallback's words.
+    Diagnostics strict(true);
+    try {
+        load_obj(obj, strict);
+        ADD_FAILURE() << "no error under --strict";
+    } catch (const Error& e) {
+        EXPECT_EQ(
+            std::string(e.what()),
+            obj.string() +
+                ":10: usemtl 'nope': no such material in looks.mtl (an error under --strict)");
+    }
+}
+
+TEST_F(MeshLoader, UsemtlLineNumbersCountLinesAsTinyobjloaderDoes) {
+    write("looks.mtl", red_mtl);
+    // "\r\n", a lone "\r" and a lone "\n" each end one line; the name is the first word.
+    for (const std::string& newline : {"\n", "\r\n", "\r"}) {
+        std::string text = std::string(three_positions) + "\n  usemtl\tgone extra words\n";
+        for (std::size_t at = text.find('\n'); at != std::string::npos;
+             at = text.find('\n', at + newline.size()))
+            text.replace(at, 1, newline);
+        const fs::path obj = write("m.obj", text + "f 1 2 3" + newline);
+        Diagnostics d;
+        const Mesh m = load_obj(obj, d);
+        ASSERT_EQ(d.warnings().size(), 1u);
+        EXPECT_EQ(d.warnings()[0].rfind(obj.string() + ":7: usemtl 'gone': ", 0), 0u)
+            << d.warnings()[0];
+        EXPECT_EQ(m.triangle_count(), 2u);
+        EXPECT_EQ(m.material_ranges.size(), 2u);
+    }
+}
+
+TEST_F(MeshLoader, FacesWithoutUsemtlKeepTheDefaultWithoutAWarning) {
+    write("looks.mtl", red_mtl);
+    Diagnostics d;
+    const Mesh m = load_obj(write("m.obj", std::string(three_positions) + "s 2\nf 1 2 3\n"), d);
+    EXPECT_TRUE(d.warnings().empty());
+    ASSERT_EQ(m.material_ranges.size(), 1u);
+    EXPECT_EQ(m.material_ranges[0].material, -1);
+    EXPECT_EQ(m.materials.size(), 1u);
 }
 
 TEST_F(MeshLoader, EmptyFileLoadsEmptyWithAWarning) {

@@ -119,3 +119,26 @@ TEST(RenderCommand, StatsIsOneJsonLineNamingTheRasterizer) {
         EXPECT_NE(run.out.find("\"triangles_in\": 12"), std::string::npos) << run.out;
     }
 }
+
+TEST(RenderCommand, UndefinedUsemtlWarnsWithItsLineAndIsAnErrorUnderStrict) {
+    TempDir dir;
+    write_file(dir.path / "m.obj", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nvt 0 0\nvt 1 1\n"
+                                   "usemtl nope\nf 1/1 2/2 3/2\n");
+    write_file(dir.path / "m.toml", "[camera]\nposition = [0, 0, 3]\nlook_at = [0, 0, 0]\n"
+                                    "[[object]]\nmesh = \"m.obj\"\n");
+    const std::string where = "m.obj:6: usemtl 'nope': "; // the path as the scene gives it
+    const ProcessResult run = run_brougham(dir, "render m.toml -o out.png");
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(run.err, "brougham: warning: " + where +
+                           "no such material (no MTL file was read); its faces are drawn as a "
+                           "magenta/black checker\n");
+    EXPECT_TRUE(fs::exists(dir.path / "out.png"));
+
+    fs::remove(dir.path / "out.png");
+    const ProcessResult strict = run_brougham(dir, "render m.toml -o out.png --strict");
+    EXPECT_EQ(strict.exit_code, 1);
+    EXPECT_EQ(strict.err,
+              "brougham: error: " + where +
+                  "no such material (no MTL file was read) (an error under --strict)\n");
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"m.obj", "m.toml"}));
+}

@@ -14,7 +14,9 @@
 //   d, map_d   — ⟵ d, map_d: an alpha-test cut-out (surface.hpp) ⟵ opaque
 // Colour textures (map_Kd, material.texture) are sRGB-decoded; map_d is data. A texture that
 // cannot be read is reported (an Error under --strict) and drawn as the magenta/black checker
-// with a white Kd, so it shows.
+// with a white Kd, so it shows. So is a material that `usemtl` names but no MTL defines
+// (MeshMaterial::defined false, reported by the loader): it resolves as the default material
+// with the checker for its texture, unless the scene gives material.texture.
 
 #include <memory>
 #include <optional>

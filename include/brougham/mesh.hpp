@@ -15,14 +15,17 @@
 
 namespace brougham {
 
-// A material as an MTL file describes it (paths already resolved relative to the MTL).
+// A material as an MTL file describes it (paths already resolved relative to the MTL), or a
+// placeholder for a `usemtl` name that no MTL defines (`defined` false, every other field at
+// its default): the resolver draws those faces as the magenta/black missing checker.
 struct MeshMaterial {
     std::string name;
-    glm::vec3 diffuse{0.8f, 0.8f, 0.8f};  // Kd, linear
-    glm::vec3 specular{0.0f, 0.0f, 0.0f}; // Ks
-    glm::vec3 ambient{0.0f, 0.0f, 0.0f};  // Ka, times the scene's ambient light
-    float shininess = 0.0f;               // Ns
-    float dissolve = 1.0f;                // d: 1 opaque
+    bool defined = true;                   // false: named by `usemtl`, defined by no MTL
+    glm::vec3 diffuse{0.8f, 0.8f, 0.8f};   // Kd, linear
+    glm::vec3 specular{0.0f, 0.0f, 0.0f};  // Ks
+    glm::vec3 ambient{0.0f, 0.0f, 0.0f};   // Ka, times the scene's ambient light
+    float shininess = 0.0f;                // Ns
+    float dissolve = 1.0f;                 // d: 1 opaque
     std::filesystem::path diffuse_texture; // map_Kd, empty when none
     std::filesystem::path alpha_texture;   // map_d, empty when none
 };
@@ -38,10 +41,10 @@ struct MaterialRange {
 struct Mesh {
     std::filesystem::path path; // where it was loaded from (for messages)
 
-    std::vector<glm::vec3> positions; // object space
-    std::vector<glm::vec3> normals;   // object space, not necessarily unit; may be empty
-    std::vector<glm::vec2> uvs;       // OBJ convention: v up; may be empty
-    std::vector<glm::vec3> colors;    // linear RGB vertex colours; may be empty
+    std::vector<glm::vec3> positions;   // object space
+    std::vector<glm::vec3> normals;     // object space, not necessarily unit; may be empty
+    std::vector<glm::vec2> uvs;         // OBJ convention: v up; may be empty
+    std::vector<glm::vec3> colors;      // linear RGB vertex colours; may be empty
     std::vector<std::uint32_t> indices; // 3 per triangle
 
     // The OBJ position index each vertex came from: vertices sharing it are one point of the

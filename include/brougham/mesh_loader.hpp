@@ -15,8 +15,12 @@
 // - Non-finite values (a number too large for a float) in a used vertex or a material throw.
 // - Lines (`l`) and points (`p`) are skipped with one warning giving their counts; faces with
 //   fewer than 3 vertices are skipped with one warning giving theirs.
-// - tinyobjloader's own warnings (a missing MTL, an unknown `usemtl`, …) go to `diagnostics`,
-//   each distinct message once, naming the OBJ file.
+// - tinyobjloader's own warnings (a missing MTL, …) go to `diagnostics`, each distinct message
+//   once, naming the OBJ file.
+// - A `usemtl` naming a material that no MTL of the file defines is reported once per name at
+//   its first line, `file:12: usemtl 'nope': no such material in m.mtl; its faces are drawn as
+//   a magenta/black checker`, and its faces get a placeholder material (MeshMaterial::defined
+//   false) that the resolver draws as the checker.
 //
 // The result has unique (position, normal, uv, colour) vertices (see mesh.hpp):
 // - normals only when every face corner has one (otherwise none, with a warning when some
@@ -24,7 +28,8 @@
 // - uvs when any corner has one (corners without get (0, 0), with a warning);
 // - colours only when every `v` line carries `r g b` (the `v x y z r g b` extension);
 // - materials from every MTL the file names, texture paths resolved relative to that MTL's
-//   folder; material ranges cover all triangles, material -1 where a face names none.
+//   folder, then the placeholders; material ranges cover all triangles, material -1 where a
+//   face names none.
 // Loading is O(corners) time and memory; the file's vertices are de-indexed per position
 // (a short chain, then a hash table) on the (position, normal, uv) triple, in first-use order.
 
