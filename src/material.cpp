@@ -27,10 +27,12 @@ ResolvedMaterial resolve_material(const MeshMaterial* mtl, const MaterialOverrid
         if (mtl->shininess > 0.0f) m.shininess = mtl->shininess;
         m.ambient = mtl->ambient;
         m.dissolve = mtl->dissolve;
+        m.wrap = mtl->diffuse_wrap;
         m.shading = nonzero(mtl->specular) && mtl->shininess > 0.0f ? Shading::blinn_phong
                                                                     : Shading::lambert;
     }
     if (scene.shading) m.shading = *scene.shading;
+    if (scene.wrap) m.wrap = *scene.wrap;
 
     // Textures: the scene's path wins over map_Kd; each through the cache (loaded once).
     bool texture_failed = false;

@@ -303,6 +303,7 @@ std::vector<MeshMaterial> convert_materials(const ObjData& data, const fs::path&
         out.shininess = m.shininess;
         out.dissolve = m.dissolve;
         if (!m.diffuse_texname.empty()) out.diffuse_texture = folder / m.diffuse_texname;
+        out.diffuse_wrap = m.diffuse_texopt.clamp ? WrapMode::clamp : WrapMode::repeat;
         if (!m.alpha_texname.empty()) out.alpha_texture = folder / m.alpha_texname;
         materials.push_back(std::move(out));
     }

@@ -47,10 +47,10 @@ std::optional<glm::vec3> scale(const TableReader& table, std::string_view name) 
 
 MaterialOverride read_material(const TableReader& object, const std::filesystem::path& folder) {
     MaterialOverride material;
-    const auto table =
-        object.subtable("material", "a table { shading, color, texture, specular, shininess }");
+    const auto table = object.subtable(
+        "material", "a table { shading, color, texture, specular, shininess, wrap }");
     if (!table) return material;
-    table->allow_only({"shading", "color", "texture", "specular", "shininess"});
+    table->allow_only({"shading", "color", "texture", "specular", "shininess", "wrap"});
     // "blinn-phong" is issue 7's spelling, "blinn_phong" the enum's: both are in use.
     material.shading = table->choice<Shading>("shading", {{"unlit", Shading::unlit},
                                                           {"lambert", Shading::lambert},
@@ -62,6 +62,8 @@ MaterialOverride read_material(const TableReader& object, const std::filesystem:
     material.specular = table->color("specular");
     if (const auto shininess = table->non_negative("shininess"))
         material.shininess = static_cast<float>(*shininess);
+    material.wrap =
+        table->choice<WrapMode>("wrap", {{"repeat", WrapMode::repeat}, {"clamp", WrapMode::clamp}});
     return material;
 }
 

@@ -166,6 +166,24 @@ TEST(MaterialResolve, AnUndefinedUsemtlIsTheDefaultMaterialWithTheChecker) {
     EXPECT_EQ(t.diffuse, glm::vec3(1.0f));
 }
 
+TEST(MaterialResolve, WrapIsTheScenesElseMapKdsClampOptionElseRepeat) {
+    TextureCache cache;
+    Diagnostics diagnostics;
+    MeshMaterial mtl = mtl_material();
+    EXPECT_EQ(resolve_material(&mtl, {}, cache, diagnostics, {}, {}).wrap, WrapMode::repeat);
+    EXPECT_EQ(resolve_material(nullptr, {}, cache, diagnostics, {}, {}).wrap, WrapMode::repeat);
+    mtl.diffuse_wrap = WrapMode::clamp;
+    const ResolvedMaterial clamped = resolve_material(&mtl, {}, cache, diagnostics, {}, {});
+    EXPECT_EQ(clamped.wrap, WrapMode::clamp);
+    EXPECT_EQ(clamped.maps().wrap, WrapMode::clamp);
+    MaterialOverride repeat;
+    repeat.wrap = WrapMode::repeat;
+    EXPECT_EQ(resolve_material(&mtl, repeat, cache, diagnostics, {}, {}).wrap, WrapMode::repeat);
+    MaterialOverride clamp;
+    clamp.wrap = WrapMode::clamp;
+    EXPECT_EQ(resolve_material(nullptr, clamp, cache, diagnostics, {}, {}).wrap, WrapMode::clamp);
+}
+
 // Two quads side by side in one OBJ, each half with its own material (sharing one texture),
 // one drawn with vertex colours; unlit and lit through the whole scene path.
 struct RenderedScene {
@@ -356,6 +374,60 @@ TEST(MaterialRanges, FacesOfAnUndefinedUsemtlShowTheCheckerAndTheOthersTheirMate
                   (dir / "two.obj").string() +
                       ":13: usemtl 'nope': no such material in two.mtl (an error under --strict)");
     }
+}
+
+// A quad over the whole 32×16 image with u from −1 to 2 (v from 0 to 1), textured with an 8×1
+// strip: texels 0–3 red, 4–7 green. Drawn at level 0 (ρ = 8 · 3/32 < 1).
+const char* const wide_uv_obj = R"(mtllib strip.mtl
+v -2 -1 0
+v 2 -1 0
+v 2 1 0
+v -2 1 0
+vt -1 0
+vt 2 0
+vt 2 1
+vt -1 1
+usemtl strip
+f 1/1 2/2 3/3 4/4
+)";
+
+void write_strip_png(const fs::path& file) {
+    FloatImage image;
+    image.width = 8;
+    image.height = 1;
+    image.channels = {"R", "G", "B"};
+    for (int x = 0; x < 8; ++x)
+        for (float v : {x < 4 ? 1.0f : 0.0f, x < 4 ? 0.0f : 1.0f, 0.0f}) image.values.push_back(v);
+    write_float_image(image, file);
+}
+
+TEST(MaterialRanges, WrapModesDifferOutsideZeroToOneAsExpected) {
+    const fs::path dir = temp_dir("wrap");
+    write(dir / "two.obj", wide_uv_obj);
+    write_strip_png(dir / "strip.png");
+    const glm::vec3 red{1, 0, 0}, green{0, 1, 0};
+    // Pixel 7: u = −1 + 3 · 7.5/32 ≈ −0.30; pixel 24: u ≈ 1.30; pixel 16: u ≈ 0.55 (inside).
+    auto expect = [&](const std::string& mtl, const std::string& scene_wrap, WrapMode wrap) {
+        write(dir / "strip.mtl", mtl);
+        const RenderedScene r = render(dir, unlit_scene(scene_wrap)); // (checks tiled == ref)
+        EXPECT_TRUE(r.warnings.empty());
+        const bool repeat = wrap == WrapMode::repeat;
+        for (int y = 0; y < 16; ++y) {
+            // repeat: u − ⌊u⌋ ≈ 0.70 (green), 0.30 (red); clamp: the edge texels.
+            EXPECT_EQ(pixel(r.fb, 7, y), repeat ? green : red) << mtl << scene_wrap << y;
+            EXPECT_EQ(pixel(r.fb, 24, y), repeat ? red : green) << mtl << scene_wrap << y;
+        }
+        return pixel(r.fb, 16, 8);
+    };
+    const glm::vec3 inside_repeat =
+        expect("newmtl strip\nKd 1 1 1\nmap_Kd strip.png\n", "", WrapMode::repeat);
+    const glm::vec3 inside_clamp =
+        expect("newmtl strip\nKd 1 1 1\nmap_Kd -clamp on strip.png\n", "", WrapMode::clamp);
+    EXPECT_EQ(inside_repeat, inside_clamp); // inside [0, 1] the modes agree
+    // The scene's key overrides the MTL's option, either way.
+    expect("newmtl strip\nKd 1 1 1\nmap_Kd -clamp on strip.png\n", ", wrap = \"repeat\"",
+           WrapMode::repeat);
+    expect("newmtl strip\nKd 1 1 1\nmap_Kd strip.png\n", ", wrap = \"clamp\"", WrapMode::clamp);
 }
 
 } // namespace

@@ -358,6 +358,19 @@ TEST_F(MeshLoader, FacesWithoutUsemtlKeepTheDefaultWithoutAWarning) {
     EXPECT_EQ(m.materials.size(), 1u);
 }
 
+TEST_F(MeshLoader, MapKdClampOptionGivesTheClampWrapMode) {
+    write("looks.mtl", "newmtl clamped\nmap_Kd -clamp on tex.png\n"
+                       "newmtl tiled\nmap_Kd tex.png\n"
+                       "newmtl off\nmap_Kd -clamp off tex.png\n");
+    Diagnostics d;
+    const Mesh m = load_obj(write("m.obj", std::string(three_positions)), d);
+    ASSERT_EQ(m.materials.size(), 3u);
+    EXPECT_EQ(m.materials[0].diffuse_wrap, WrapMode::clamp);
+    EXPECT_EQ(m.materials[0].diffuse_texture, folder_ / "tex.png");
+    EXPECT_EQ(m.materials[1].diffuse_wrap, WrapMode::repeat);
+    EXPECT_EQ(m.materials[2].diffuse_wrap, WrapMode::repeat);
+}
+
 TEST_F(MeshLoader, EmptyFileLoadsEmptyWithAWarning) {
     Diagnostics d;
     const Mesh m = load_obj(write("e.obj", "# nothing\n"), d);

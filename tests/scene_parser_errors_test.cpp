@@ -69,7 +69,7 @@ const MalformedScene malformed_scenes[] = {
      "[object])"},
     {"MaterialNotATable", CAMERA OBJECT "material = \"red\"\n",
      "scene.toml:6:12: object.0.material: expected a table { shading, color, texture, specular, "
-     "shininess } (got a string)"},
+     "shininess, wrap } (got a string)"},
     {"OrientationIsANumber", CAMERA OBJECT "orientation = 30\n",
      "scene.toml:6:15: object.0.orientation: expected { axis = [x, y, z], angle = degrees }, { "
      "quaternion = [w, x, y, z] } or an array of them (got an integer)"},
@@ -148,6 +148,12 @@ const MalformedScene malformed_scenes[] = {
     {"UnknownShading", CAMERA OBJECT "material = { shading = \"phong\" }\n",
      "scene.toml:6:24: object.0.material.shading: unknown value 'phong' (expected one of: unlit, "
      "lambert, blinn-phong, blinn_phong, normals)"},
+    {"UnknownWrap", CAMERA OBJECT "material = { wrap = \"mirror\" }\n",
+     "scene.toml:6:21: object.0.material.wrap: unknown value 'mirror' (expected one of: repeat, "
+     "clamp)"},
+    {"WrapNotAString", CAMERA OBJECT "material = { wrap = true }\n",
+     "scene.toml:6:21: object.0.material.wrap: expected a string, one of: repeat, clamp (got a "
+     "boolean)"},
     {"UnknownLightType", CAMERA OBJECT "[[light]]\ntype = \"spot\"\n",
      "scene.toml:7:8: light.0.type: unknown value 'spot' (expected one of: directional, point, "
      "ambient)"},

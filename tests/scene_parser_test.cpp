@@ -9,6 +9,7 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -66,7 +67,7 @@ TEST(SceneParser, DefaultsAreDesignSection4s) {
     EXPECT_EQ(object.normals, NormalsMode::automatic);
     EXPECT_EQ(object.cull, CullMode::back);
     EXPECT_FALSE(object.material.shading || object.material.color || object.material.texture ||
-                 object.material.specular || object.material.shininess);
+                 object.material.specular || object.material.shininess || object.material.wrap);
     EXPECT_TRUE(object.keyframes.empty());
     EXPECT_FALSE(object.spin.has_value());
     EXPECT_FALSE(scene.animation.has_value());
@@ -138,6 +139,15 @@ cull = "none"
     EXPECT_EQ(object.material.color, glm::vec3(0.8f, 0.7f, 0.6f));
     EXPECT_EQ(object.material.specular, glm::vec3(0.5f));
     EXPECT_EQ(object.material.shininess, 32.0f);
+}
+
+TEST(SceneParser, MaterialWrapIsRepeatOrClamp) {
+    for (const auto& [text, wrap] :
+         {std::pair{"repeat", WrapMode::repeat}, std::pair{"clamp", WrapMode::clamp}}) {
+        const Scene scene = parse(minimal_camera + "[[object]]\nmesh = \"m.obj\"\n" +
+                                  "material = { wrap = \"" + text + "\" }\n");
+        EXPECT_EQ(scene.objects.at(0).material.wrap, wrap) << text;
+    }
 }
 
 TEST(SceneParser, AcceptsIntegersWhereFloatsAreExpected) {

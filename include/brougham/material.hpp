@@ -12,6 +12,7 @@
 //   shininess  material.shininess ⟵ Ns when > 0 ⟵ 32
 //   Ka         — ⟵ Ka (reflects the scene's ambient light) ⟵ the albedo itself
 //   d, map_d   — ⟵ d, map_d: an alpha-test cut-out (surface.hpp) ⟵ opaque
+//   wrap       material.wrap ⟵ map_Kd's `-clamp on` ⟵ repeat (for map_Kd and map_d alike)
 // Colour textures (map_Kd, material.texture) are sRGB-decoded; map_d is data. A texture that
 // cannot be read is reported (an Error under --strict) and drawn as the magenta/black checker
 // with a white Kd, so it shows. So is a material that `usemtl` names but no MTL defines

@@ -13,6 +13,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "brougham/wrap_mode.hpp"
+
 namespace brougham {
 
 // A material as an MTL file describes it (paths already resolved relative to the MTL), or a
@@ -27,6 +29,7 @@ struct MeshMaterial {
     float shininess = 0.0f;                // Ns
     float dissolve = 1.0f;                 // d: 1 opaque
     std::filesystem::path diffuse_texture; // map_Kd, empty when none
+    WrapMode diffuse_wrap{};               // repeat; clamp for `map_Kd -clamp on`
     std::filesystem::path alpha_texture;   // map_d, empty when none
 };
 

@@ -28,8 +28,8 @@
 // - uvs when any corner has one (corners without get (0, 0), with a warning);
 // - colours only when every `v` line carries `r g b` (the `v x y z r g b` extension);
 // - materials from every MTL the file names, texture paths resolved relative to that MTL's
-//   folder, then the placeholders; material ranges cover all triangles, material -1 where a
-//   face names none.
+//   folder (with map_Kd's `-clamp on` as MeshMaterial::diffuse_wrap), then the placeholders;
+//   material ranges cover all triangles, material -1 where a face names none.
 // Loading is O(corners) time and memory; the file's vertices are de-indexed per position
 // (a short chain, then a hash table) on the (position, normal, uv) triple, in first-use order.
 

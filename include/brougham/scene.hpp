@@ -17,6 +17,7 @@
 #include "brougham/camera.hpp"
 #include "brougham/diagnostics.hpp"
 #include "brougham/transform.hpp"
+#include "brougham/wrap_mode.hpp"
 
 namespace brougham {
 
@@ -55,6 +56,7 @@ struct MaterialOverride {
     std::optional<std::filesystem::path> texture;
     std::optional<glm::vec3> specular;
     std::optional<float> shininess;
+    std::optional<WrapMode> wrap;
 };
 
 // `[animation]`: frame f (0-based) shows time f / fps seconds.

@@ -12,8 +12,8 @@
 // - The level of detail is λ = log2(ρ), ρ = max(|∂(u·W, v·H)/∂x|, |∂(u·W, v·H)/∂y|) of level 0
 //   (the OpenGL formula, from the analytic screen-space derivatives), clamped to
 //   [0, levels − 1]; trilinear blends the bilinear samples of ⌊λ⌋ and ⌊λ⌋ + 1 by the fraction.
-// - Wrap modes: repeat tiles the texture (u − ⌊u⌋, texel index mod size), clamp holds the edge
-//   texels.
+// - Wrap modes (wrap_mode.hpp): repeat tiles the texture (u − ⌊u⌋, texel index mod size),
+//   clamp holds the edge texels.
 // Sampling reads only the texel arrays: no allocation, no virtual call, no global state. Every
 // operation is in a fixed order (no FMA contraction in this project), so the same inputs give
 // the same bits in both rasterizers.
@@ -25,9 +25,10 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
+#include "brougham/wrap_mode.hpp"
+
 namespace brougham {
 
-enum class WrapMode { repeat, clamp };
 enum class ColorSpace {
     srgb,   // a colour image: RGB decoded from sRGB to linear on load
     linear, // data: values as stored
