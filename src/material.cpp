@@ -13,6 +13,13 @@ ResolvedMaterial resolve_material(const MeshMaterial* mtl, const MaterialOverrid
                                   TextureCache& textures, Diagnostics& diagnostics,
                                   const FileLoc& mesh_file, const FileLoc& scene_where) {
     ResolvedMaterial m;
+    // A `usemtl` name no MTL defines (reported by the loader): the default material, drawn
+    // with the checker unless the scene gives a texture.
+    const bool undefined = mtl && !mtl->defined;
+    if (undefined) {
+        m.name = mtl->name;
+        mtl = nullptr;
+    }
     if (mtl) {
         m.name = mtl->name;
         m.diffuse = mtl->diffuse;
@@ -20,10 +27,12 @@ ResolvedMaterial resolve_material(const MeshMaterial* mtl, const MaterialOverrid
         if (mtl->shininess > 0.0f) m.shininess = mtl->shininess;
         m.ambient = mtl->ambient;
         m.dissolve = mtl->dissolve;
+        m.wrap = mtl->diffuse_wrap;
         m.shading = nonzero(mtl->specular) && mtl->shininess > 0.0f ? Shading::blinn_phong
                                                                     : Shading::lambert;
     }
     if (scene.shading) m.shading = *scene.shading;
+    if (scene.wrap) m.wrap = *scene.wrap;
 
     // Textures: the scene's path wins over map_Kd; each through the cache (loaded once).
     bool texture_failed = false;
@@ -38,6 +47,10 @@ ResolvedMaterial resolve_material(const MeshMaterial* mtl, const MaterialOverrid
         m.color_texture = load(*scene.texture, ColorSpace::srgb, scene_where);
     else if (mtl && !mtl->diffuse_texture.empty())
         m.color_texture = load(mtl->diffuse_texture, ColorSpace::srgb, mtl_referrer);
+    else if (undefined) {
+        m.color_texture = textures.fallback();
+        texture_failed = true;
+    }
     if (mtl && !mtl->alpha_texture.empty())
         m.alpha_texture = load(mtl->alpha_texture, ColorSpace::mask, mtl_referrer);
     if (m.alpha_texture == textures.fallback()) m.alpha_texture = nullptr; // keep it opaque
