@@ -32,8 +32,9 @@ FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets,
     t.clip_setup = stats.ms_clip_setup;
     t.binning = stats.ms_binning;
     t.raster = stats.ms_raster;
+    t.shadow = stats.ms_shadow;
     const double draw = ms_between(start, drawn);
-    t.clear = std::max(0.0, draw - (t.vertex + t.clip_setup + t.binning + t.raster));
+    t.clear = std::max(0.0, draw - (t.vertex + t.clip_setup + t.binning + t.raster + t.shadow));
     t.resolve = ms_between(drawn, resolved);
     t.total = ms_between(start, resolved);
     // Keep the resolved image observable so the resolve cannot be optimized away.

@@ -1,5 +1,6 @@
 #include "brougham/memory_budget.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <set>
 #include <string>
@@ -39,6 +40,15 @@ MemoryEstimate estimate_render_memory(const Scene& scene) {
         const std::uintmax_t size = std::filesystem::file_size(object.mesh, ec);
         if (!ec) estimate.meshes += std::uint64_t(size) * mesh_bytes_per_file_byte;
     }
+    std::uint64_t largest_pass = 0;
+    for (const Light& light : scene.lights) {
+        if (!light.shadows) continue;
+        const std::uint64_t texels =
+            std::uint64_t(light.shadow_map_size) * std::uint64_t(light.shadow_map_size);
+        estimate.shadow_maps += texels * sizeof(float);
+        largest_pass = std::max(largest_pass, texels * framebuffer_bytes_per_sample);
+    }
+    estimate.shadow_maps += largest_pass;
     return estimate;
 }
 
@@ -50,6 +60,7 @@ void check_memory_budget(const Scene& scene) {
                     std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
                     " at " + std::to_string(scene.image.samples) + " sample(s): " +
                     gib(estimate.framebuffer) + ", meshes: " + gib(estimate.meshes) +
+                    (estimate.shadow_maps ? ", shadow maps: " + gib(estimate.shadow_maps) : "") +
                     "), more than brougham's " + gib(memory_budget_bytes) +
                     " budget; lower [image] width/height or samples, or use smaller meshes");
 }

@@ -121,7 +121,8 @@ Camera read_camera(const TableReader& root) {
 std::vector<Light> read_lights(const TableReader& root) {
     std::vector<Light> lights;
     for (const TableReader& table : root.tables("light")) {
-        table.allow_only({"type", "direction", "position", "color", "intensity", "shadows"});
+        table.allow_only(
+            {"type", "direction", "position", "color", "intensity", "shadows", "shadow_map_size"});
         Light light;
         light.where = table.where();
         light.type = table
@@ -147,6 +148,16 @@ std::vector<Light> read_lights(const TableReader& root) {
         light.color = table.color("color").value_or(light.color);
         light.intensity = static_cast<float>(table.non_negative("intensity").value_or(1.0));
         light.shadows = table.boolean("shadows").value_or(false);
+        if (const auto size = table.integer("shadow_map_size")) {
+            if (!directional) table.fail("shadow_map_size", "only directional lights cast shadows");
+            if (!light.shadows) table.fail("shadow_map_size", "needs shadows = true");
+            if (*size < min_shadow_map_size || *size > max_shadow_map_size)
+                table.fail("shadow_map_size", "must be between " +
+                                                  std::to_string(min_shadow_map_size) + " and " +
+                                                  std::to_string(max_shadow_map_size) + " (got " +
+                                                  std::to_string(*size) + ")");
+            light.shadow_map_size = static_cast<int>(*size);
+        }
         lights.push_back(light);
     }
     return lights;

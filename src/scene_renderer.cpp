@@ -1,15 +1,23 @@
 #include "brougham/scene_renderer.hpp"
 
+#include <array>
+#include <memory>
+#include <vector>
+
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
 #include "brougham/lighting.hpp"
+#include "brougham/mesh_bounds.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"
+#include "brougham/raster/stage_timer.hpp"
 #include "brougham/raster/tiled_rasterizer.hpp"
 #include "brougham/shaders/blinn_phong_shader.hpp"
+#include "brougham/shaders/depth_shader.hpp"
 #include "brougham/shaders/lambert_shader.hpp"
 #include "brougham/shaders/normals_shader.hpp"
 #include "brougham/shaders/unlit_shader.hpp"
+#include "brougham/shadow_map.hpp"
 #include "brougham/transform.hpp"
 
 namespace brougham {
@@ -57,13 +65,90 @@ void draw_range(const Rasterizer& rasterizer, const Mesh& mesh, const ResolvedMa
     }
 }
 
+// Object i's cull mode, winding and id, drawing every triangle.
+raster::DrawSettings draw_settings_of(const SceneObject& object, const glm::mat4& world_from_object,
+                                      std::size_t i) {
+    raster::DrawSettings settings;
+    settings.cull = face_cull_of(object.cull);
+    settings.mirrored = glm::determinant(glm::mat3(world_from_object)) < 0;
+    settings.object_id = std::uint32_t(i + 1);
+    return settings;
+}
+
+// The world-space corners of every object's mesh bounds: what shadow cameras are fitted to.
+std::vector<glm::vec3> caster_corners(const Scene& scene, const SceneAssets& assets) {
+    std::vector<glm::vec3> corners;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const MeshBounds bounds = mesh_bounds(*assets.objects[i].mesh);
+        if (bounds.empty) continue;
+        const glm::mat4 world_from_object =
+            world_from_object_of(scene.objects[i], assets.objects[i]);
+        for (int c = 0; c < 8; ++c) {
+            const glm::vec3 p{c & 1 ? bounds.max.x : bounds.min.x,
+                              c & 2 ? bounds.max.y : bounds.min.y,
+                              c & 4 ? bounds.max.z : bounds.min.z};
+            corners.push_back(glm::vec3(world_from_object * glm::vec4(p, 1.0f)));
+        }
+    }
+    return corners;
+}
+
+// The depth pass of one light: every object, whole and with its own cull mode, through the
+// frame's rasterizer into a 1-sample depth buffer seen from the light.
+template <class Rasterizer>
+ShadowMap draw_shadow_map(const Rasterizer& rasterizer, const Scene& scene,
+                          const SceneAssets& assets, const ShadowCamera& camera) {
+    Framebuffer depth(camera.size, camera.size, 1); // constructed cleared: depth 1
+    raster::DrawStats stats;                        // the frame's counts leave the pass out
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const glm::mat4 world_from_object =
+            world_from_object_of(scene.objects[i], assets.objects[i]);
+        rasterizer.draw(*assets.objects[i].mesh,
+                        DepthShader{camera.clip_from_world * world_from_object},
+                        draw_settings_of(scene.objects[i], world_from_object, i), depth, stats);
+    }
+    return ShadowMap(camera, std::move(depth.depths()));
+}
+
+// A shadow map for each directional light with `shadows = true`, its pointer set in `lights`.
+// The maps are owned by the returned vector (pointers stay valid: one allocation each).
+template <class Rasterizer>
+std::vector<std::unique_ptr<ShadowMap>>
+draw_shadow_maps(const Rasterizer& rasterizer, const Scene& scene, const SceneAssets& assets,
+                 LightUniforms& lights) {
+    std::vector<std::unique_ptr<ShadowMap>> maps;
+    std::vector<glm::vec3> corners;
+    std::size_t directional = 0; // index into lights.directional (scene order)
+    for (const Light& light : scene.lights) {
+        if (light.type != LightType::directional) continue;
+        DirectionalLightUniform& uniform = lights.directional[directional++];
+        if (!light.shadows) continue;
+        if (corners.empty()) corners = caster_corners(scene, assets);
+        const std::optional<ShadowCamera> camera =
+            fit_shadow_camera(light.direction, corners, light.shadow_map_size);
+        if (!camera) continue; // nothing casts: the light stays unshadowed
+        maps.push_back(
+            std::make_unique<ShadowMap>(draw_shadow_map(rasterizer, scene, assets, *camera)));
+        uniform.shadow = maps.back().get();
+    }
+    return maps;
+}
+
 template <class Rasterizer>
 void draw_objects(const Rasterizer& rasterizer, const Scene& scene, const SceneAssets& assets,
                   const RenderSettings& settings, Framebuffer& fb, raster::DrawStats& stats) {
     const float aspect = float(fb.width()) / float(fb.height());
     const glm::mat4 clip_from_world = scene.camera.clip_from_world(aspect);
-    const LightUniforms lights = light_uniforms(scene.lights);
+    LightUniforms lights = light_uniforms(scene.lights);
     const glm::vec3 camera_position = scene.camera.position;
+
+    // The shadow pass, before any object is shaded (the normals view lights nothing).
+    raster::StageTimer shadow_timer;
+    const std::vector<std::unique_ptr<ShadowMap>> shadow_maps =
+        settings.shading == ShadingOverride::none
+            ? draw_shadow_maps(rasterizer, scene, assets, lights)
+            : std::vector<std::unique_ptr<ShadowMap>>{};
+    if (!shadow_maps.empty()) stats.ms_shadow += shadow_timer.lap_ms();
 
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];
@@ -74,9 +159,7 @@ void draw_objects(const Rasterizer& rasterizer, const Scene& scene, const SceneA
         d.clip_from_object = clip_from_world * d.world_from_object;
         d.normal_matrix = normal_matrix_of(d.world_from_object);
         d.camera_position = camera_position;
-        d.settings.cull = face_cull_of(object.cull);
-        d.settings.mirrored = glm::determinant(glm::mat3(d.world_from_object)) < 0;
-        d.settings.object_id = std::uint32_t(i + 1);
+        d.settings = draw_settings_of(object, d.world_from_object, i);
 
         // One draw per material range, in order (a mesh without ranges is one default draw).
         if (mesh.material_ranges.empty()) {

@@ -173,6 +173,14 @@ const MalformedScene malformed_scenes[] = {
     {"PointLightWithDirection",
      CAMERA OBJECT "[[light]]\ntype = \"point\"\nposition = [0, 1, 0]\ndirection = [0, -1, 0]\n",
      "scene.toml:9:13: light.0.direction: only a directional light has a direction"},
+    {"ShadowsOnAPointLight",
+     CAMERA OBJECT "[[light]]\ntype = \"point\"\nposition = [0, 1, 0]\nshadows = true\n",
+     "scene.toml:9:11: light.0.shadows: only directional lights cast shadows"},
+    {"ShadowMapSizeWithoutShadows", CAMERA OBJECT "[[light]]\nshadow_map_size = 1024\n",
+     "scene.toml:7:19: light.0.shadow_map_size: needs shadows = true"},
+    {"ShadowMapSizeTooLarge",
+     CAMERA OBJECT "[[light]]\nshadows = true\nshadow_map_size = 8192\n",
+     "scene.toml:8:19: light.0.shadow_map_size: must be between 16 and 4096 (got 8192)"},
 
     // Animation and [test].
     {"KeyframesOutOfOrder",

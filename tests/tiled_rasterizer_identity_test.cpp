@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include "brougham/camera.hpp"
+#include "brougham/mesh_bounds.hpp"
+#include "brougham/shaders/depth_shader.hpp"
 #include "brougham/shaders/lambert_shader.hpp"
 #include "brougham/shaders/unlit_shader.hpp"
 #include "brougham/transform.hpp"
@@ -80,6 +82,7 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 
 struct RandomScene {
     Mesh mesh;
+    glm::mat4 world_from_object;
     glm::mat4 clip_from_object;
     glm::mat3 normal_matrix;
     raster::DrawSettings settings;
@@ -104,9 +107,9 @@ RandomScene make_scene(std::uint32_t seed) {
     camera.near = uniform(rng, 0.05f, 1.0f);
     camera.far = uniform(rng, 3.0f, 10.0f);
     if (rng() % 4 == 0) camera.projection = Projection::orthographic;
-    const glm::mat4 world_from_object = transform.world_from_object();
+    s.world_from_object = transform.world_from_object();
     s.clip_from_object =
-        camera.clip_from_world(float(s.width) / float(s.height)) * world_from_object;
+        camera.clip_from_world(float(s.width) / float(s.height)) * s.world_from_object;
     s.normal_matrix = transform.normal_matrix();
     s.settings.cull = raster::FaceCull(rng() % 3);
     s.settings.mirrored = transform.mirrors();
@@ -160,6 +163,54 @@ TEST(TiledRasterizerIdentity, SameBitsForAnyThreadCount) {
                 << "seed " << seed << ", threads " << threads;
             ASSERT_TRUE(same_bits(one.depths(), many.depths()))
                 << "seed " << seed << ", threads " << threads;
+        }
+    }
+}
+
+// The shadow pass and the shadowed frame of a random scene under a light from `direction`:
+// the map drawn by `rasterizer` over the mesh's world bounds, then Lambert with it.
+template <class Rasterizer>
+std::pair<Framebuffer, std::vector<float>> draw_shadowed(const Rasterizer& rasterizer,
+                                                         const RandomScene& s, glm::vec3 direction,
+                                                         int map_size) {
+    const MeshBounds b = mesh_bounds(s.mesh);
+    std::vector<glm::vec3> corners;
+    for (int c = 0; c < 8; ++c)
+        corners.push_back(glm::vec3(s.world_from_object * glm::vec4(c & 1 ? b.max.x : b.min.x,
+                                                                    c & 2 ? b.max.y : b.min.y,
+                                                                    c & 4 ? b.max.z : b.min.z, 1)));
+    const std::optional<ShadowCamera> camera = fit_shadow_camera(direction, corners, map_size);
+    Framebuffer depth(map_size, map_size, 1);
+    raster::DrawStats stats;
+    rasterizer.draw(s.mesh, DepthShader{camera->clip_from_world * s.world_from_object}, s.settings,
+                    depth, stats);
+    const ShadowMap map(*camera, depth.depths());
+    LightUniforms lights{
+        {0.05f, 0.05f, 0.05f}, {{-glm::normalize(direction), {1, 1, 1}, &map}}, {}};
+    const LambertShader shader{
+        s.clip_from_object, s.normal_matrix, {0.7f, 0.6f, 0.5f}, lights, s.world_from_object};
+    Framebuffer fb(s.width, s.height, s.samples);
+    fb.clear({0.1f, 0.2f, 0.3f, 1.0f});
+    rasterizer.draw(s.mesh, shader, s.settings, fb, stats);
+    return {std::move(fb), depth.depths()};
+}
+
+TEST(TiledRasterizerIdentity, ShadowMapsAndShadowedFramesMatchAcrossRasterizersAndThreads) {
+    const raster::ReferenceRasterizer reference;
+    for (std::uint32_t seed = 2000; seed < 2060; ++seed) {
+        const RandomScene scene = make_scene(seed);
+        Rng rng(seed);
+        const glm::vec3 direction{uniform(rng, -1, 1), uniform(rng, -1, -0.1f),
+                                  uniform(rng, -1, 1)};
+        const int map_size = 64 + int(rng() % 200);
+        const auto [expected, expected_map] = draw_shadowed(reference, scene, direction, map_size);
+        for (const int threads : {1, 2, 3}) {
+            const auto [got, got_map] =
+                draw_shadowed(raster::TiledRasterizer(threads), scene, direction, map_size);
+            ASSERT_TRUE(same_bits(expected_map, got_map))
+                << "map, seed " << seed << ", threads " << threads;
+            ASSERT_TRUE(same_bits(expected.colors(), got.colors()))
+                << "colour, seed " << seed << ", threads " << threads;
         }
     }
 }

@@ -18,9 +18,11 @@
 namespace brougham {
 
 // Milliseconds of one measured frame, by stage. `clear` is the part of render_scene that no
-// draw stage accounts for (the framebuffer clear and per-draw set-up); `total` is the frame.
+// draw stage accounts for (the framebuffer clear and per-draw set-up); `shadow` the whole
+// shadow pass (every shadow map, its own stages included); `total` is the frame.
 struct FrameTiming {
-    double total = 0, clear = 0, vertex = 0, clip_setup = 0, binning = 0, raster = 0, resolve = 0;
+    double total = 0, clear = 0, vertex = 0, clip_setup = 0, binning = 0, raster = 0, shadow = 0,
+           resolve = 0;
 };
 
 struct FrameBenchmarkResult {

@@ -8,6 +8,8 @@
 //   a surface reflects it by its ambient reflectance (the MTL's Ka, else its albedo). No
 //   ambient unless the scene asks for one.
 // Lambert's term is albedo · max(0, n·l) · radiance, with no 1/π (DESIGN, issue 7).
+// A directional light with a shadow map (`shadows = true`) has its radiance scaled by the
+// map's visibility at the point (shadow_map.hpp); other lights cost nothing for it.
 
 #include <cmath>
 #include <span>
@@ -17,12 +19,14 @@
 #include <glm/vec3.hpp>
 
 #include "brougham/scene.hpp"
+#include "brougham/shadow_map.hpp"
 
 namespace brougham {
 
 struct DirectionalLightUniform {
-    glm::vec3 to_light{0, 1, 0}; // unit vector toward the light (minus the travel direction)
-    glm::vec3 radiance{1, 1, 1}; // colour · intensity
+    glm::vec3 to_light{0, 1, 0};       // unit vector toward the light (minus the travel direction)
+    glm::vec3 radiance{1, 1, 1};       // colour · intensity
+    const ShadowMap* shadow = nullptr; // not owned; null: unshadowed
 };
 
 struct PointLightUniform {
@@ -44,11 +48,20 @@ struct IncidentLight {
 };
 
 // Calls f(IncidentLight) for every directional and point light at `world_position`, in a fixed
-// order (directional lights first, each kind in scene order).
+// order (directional lights first, each kind in scene order). `normal` (unit, world space, the
+// side being lit) sets a shadow map's slope-scaled bias; a shadowed light's radiance is scaled
+// by its visibility there, and a light wholly shadowed at the point is skipped.
 template <class F>
-void for_each_light(const LightUniforms& lights, const glm::vec3& world_position, F&& f) {
-    for (const DirectionalLightUniform& l : lights.directional)
-        f(IncidentLight{l.to_light, l.radiance});
+void for_each_light(const LightUniforms& lights, const glm::vec3& world_position,
+                    const glm::vec3& normal, F&& f) {
+    for (const DirectionalLightUniform& l : lights.directional) {
+        if (!l.shadow) {
+            f(IncidentLight{l.to_light, l.radiance});
+            continue;
+        }
+        const float visibility = l.shadow->visibility(world_position, glm::dot(normal, l.to_light));
+        if (visibility > 0) f(IncidentLight{l.to_light, l.radiance * visibility});
+    }
     for (const PointLightUniform& l : lights.point) {
         const glm::vec3 offset = l.position - world_position;
         const float d2 = glm::dot(offset, offset);

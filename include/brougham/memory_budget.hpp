@@ -10,7 +10,9 @@
 // - meshes: each distinct OBJ file counts mesh_bytes_per_file_byte times its size, what
 //   tinyobjloader's arrays plus the de-indexed Mesh need for the densest OBJ text
 //   (`f 1 1 1` lines: 2.7 bytes per face corner); a file referenced many times counts once,
-//   as it is loaded once (MeshCache).
+//   as it is loaded once (MeshCache);
+// - shadow maps: each shadowing light keeps its depths (4 B per texel) for the frame, and the
+//   largest one's pass needs a 1-sample framebuffer while it is drawn.
 
 #include <cstdint>
 #include <filesystem>
@@ -31,7 +33,8 @@ inline constexpr std::uint64_t mesh_bytes_per_file_byte = 16;
 struct MemoryEstimate {
     std::uint64_t framebuffer = 0; // framebuffer and resolved image
     std::uint64_t meshes = 0;      // every distinct mesh file of the scene
-    std::uint64_t total() const { return framebuffer + meshes; }
+    std::uint64_t shadow_maps = 0; // the shadowing lights' maps and the largest one's pass
+    std::uint64_t total() const { return framebuffer + meshes + shadow_maps; }
 };
 
 // Framebuffer + resolved image bytes for a width × height image with `samples` per pixel.

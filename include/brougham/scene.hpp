@@ -34,13 +34,21 @@ struct ImageSettings {
 
 enum class LightType { directional, point, ambient };
 
+// Texels per side of a directional light's shadow map (`shadow_map_size`). The pass draws
+// into a 1-sample framebuffer of that size (28 B per texel while it runs, the depths kept at
+// 4 B per texel for the frame), so the maximum keeps it under half a GiB.
+inline constexpr int default_shadow_map_size = 2048;
+inline constexpr int min_shadow_map_size = 16;
+inline constexpr int max_shadow_map_size = 4096;
+
 struct Light {
     LightType type = LightType::directional;
     glm::vec3 direction{0, -1, 0}; // directional: the way the light travels (unit length)
     glm::vec3 position{0, 0, 0};   // point
     glm::vec3 color{1, 1, 1};      // linear RGB
     float intensity = 1;
-    bool shadows = false;
+    bool shadows = false; // directional only: cast shadows through a shadow map
+    int shadow_map_size = default_shadow_map_size; // with shadows only
     FileLoc where;
 };
 

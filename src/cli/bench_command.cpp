@@ -85,7 +85,8 @@ int run_bench(const BenchOptions& options) {
     const std::pair<const char*, double FrameTiming::*> stages[] = {
         {"clear", &FrameTiming::clear},           {"vertex", &FrameTiming::vertex},
         {"clip_setup", &FrameTiming::clip_setup}, {"binning", &FrameTiming::binning},
-        {"raster", &FrameTiming::raster},         {"resolve", &FrameTiming::resolve}};
+        {"raster", &FrameTiming::raster},         {"shadow", &FrameTiming::shadow},
+        {"resolve", &FrameTiming::resolve}};
     bool first = true;
     for (const auto& [name, member] : stages) {
         out << (first ? "" : ", ") << '"' << name << "\": " << median_ms(result.frames, member);

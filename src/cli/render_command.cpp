@@ -99,7 +99,8 @@ void print_stats_json(const RenderOptions& options, const Scene& scene, int thre
     const std::map<std::string, double> stages{{"vertex", s.ms_vertex},
                                                {"clip_setup", s.ms_clip_setup},
                                                {"binning", s.ms_binning},
-                                               {"raster", s.ms_raster}};
+                                               {"raster", s.ms_raster},
+                                               {"shadow", s.ms_shadow}};
     bool first = true;
     for (const auto* table : {&ms, &stages})
         for (const auto& [name, value] : *table) {

@@ -15,13 +15,16 @@ struct DrawStats {
     std::uint64_t fragments = 0;  // (pixel, triangle) pairs that passed coverage
 
     double ms_vertex = 0, ms_clip_setup = 0, ms_binning = 0, ms_raster = 0;
+    // The whole shadow pass of a scene (fitting and drawing every shadow map); its own counts
+    // and stage times are not in the fields above, which describe the frame's draws.
+    double ms_shadow = 0;
 
     DrawStats& operator+=(const DrawStats& o) {
         triangles_in += o.triangles_in, culled += o.culled, clipped += o.clipped;
         rejected += o.rejected, degenerate += o.degenerate, nonfinite += o.nonfinite;
         fragments += o.fragments;
         ms_vertex += o.ms_vertex, ms_clip_setup += o.ms_clip_setup;
-        ms_binning += o.ms_binning, ms_raster += o.ms_raster;
+        ms_binning += o.ms_binning, ms_raster += o.ms_raster, ms_shadow += o.ms_shadow;
         return *this;
     }
 };

@@ -46,7 +46,7 @@ struct BlinnPhongShader {
         const glm::vec3 n = facing_normal(v.normal, f.front_facing);
         const glm::vec3 to_eye = facing_normal(camera_position - v.world_position, true);
         glm::vec3 color = surface->ambient_reflectance * lights.ambient;
-        for_each_light(lights, v.world_position, [&](const IncidentLight& light) {
+        for_each_light(lights, v.world_position, n, [&](const IncidentLight& light) {
             const float n_dot_l = glm::dot(n, light.to_light);
             if (!(n_dot_l > 0.0f)) return;
             const glm::vec3 h = facing_normal(light.to_light + to_eye, true);

@@ -40,7 +40,7 @@ struct LambertShader {
         const glm::vec3 n = facing_normal(v.normal, f.front_facing);
         // Light reaching the surface, ambient included when the albedo reflects it (no Ka).
         glm::vec3 light = maps.ambient_reflectance ? glm::vec3(0) : lights.ambient;
-        for_each_light(lights, v.world_position, [&](const IncidentLight& l) {
+        for_each_light(lights, v.world_position, n, [&](const IncidentLight& l) {
             light += std::max(0.0f, glm::dot(n, l.to_light)) * l.radiance;
         });
         glm::vec3 color = surface->albedo * light;
