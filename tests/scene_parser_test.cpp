@@ -99,7 +99,7 @@ direction = [-0.5, -1.0, -0.3]
 color = [1.0, 1.0, 1.0]
 intensity = 2.0
 shadows = true
-shadow_map_size = 1024
+shadow_map_size = 512
 
 [[object]]
 mesh = "meshes/spot.obj"
@@ -124,7 +124,7 @@ cull = "none"
     EXPECT_NEAR(light.direction.y / light.direction.x, 2.0f, 1e-5f);
     EXPECT_EQ(light.intensity, 2.0f);
     EXPECT_TRUE(light.shadows);
-    EXPECT_EQ(light.shadow_map_size, 1024);
+    EXPECT_EQ(light.shadow_map_size, 512);
     EXPECT_EQ(light.where.to_string(), "scene.toml:18:1");
 
     const SceneObject& object = scene.objects.at(0);

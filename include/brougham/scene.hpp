@@ -37,7 +37,7 @@ enum class LightType { directional, point, ambient };
 // Texels per side of a directional light's shadow map (`shadow_map_size`). The pass draws
 // into a 1-sample framebuffer of that size (28 B per texel while it runs, the depths kept at
 // 4 B per texel for the frame), so the maximum keeps it under half a GiB.
-inline constexpr int default_shadow_map_size = 2048;
+inline constexpr int default_shadow_map_size = 1024;
 inline constexpr int min_shadow_map_size = 16;
 inline constexpr int max_shadow_map_size = 4096;
 
