@@ -36,6 +36,18 @@ for s in 1 4; do
     "$brougham" render "$scenes/showcase.toml" --set image.samples=$s -o "$tmp/msaa$s.png"
     oiiotool "$tmp/msaa$s.png" --cut 80x60+430+110 --resample 320x240 -o "$out/stage_resolve_${s}x.png"
 done
+# Shadow mapping: the shadows scene without and with its shadows, then a crop of the cow's
+# shadow blown up 4x, with the default 1024² map and with a coarse 256² one (the 3 × 3
+# filter's ninths become visible steps).
+"$brougham" render "$scenes/shadows.toml" $small --set light.0.shadows=false \
+    -o "$out/shadows_off.png"
+"$brougham" render "$scenes/shadows.toml" $small -o "$out/shadows_on.png"
+for size in 1024 256; do
+    "$brougham" render "$scenes/shadows.toml" --set light.0.shadow_map_size=$size \
+        -o "$tmp/shadow_$size.png"
+    oiiotool "$tmp/shadow_$size.png" --cut 80x60+290+190 --resample 320x240 \
+        -o "$out/shadows_pcf_$size.png"
+done
 
 # docs/animation.md: the gimbal-lock sequence as a contact sheet (every 8th frame, both cows).
 "$brougham" render "$scenes/gimbal_lock.toml" --frames 0:48 -o "$tmp/gimbal_%04d.png"
