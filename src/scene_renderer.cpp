@@ -1,6 +1,5 @@
 #include "brougham/scene_renderer.hpp"
 
-#include <array>
 #include <memory>
 #include <vector>
 
