@@ -178,8 +178,7 @@ const MalformedScene malformed_scenes[] = {
      "scene.toml:9:11: light.0.shadows: only directional lights cast shadows"},
     {"ShadowMapSizeWithoutShadows", CAMERA OBJECT "[[light]]\nshadow_map_size = 1024\n",
      "scene.toml:7:19: light.0.shadow_map_size: needs shadows = true"},
-    {"ShadowMapSizeTooLarge",
-     CAMERA OBJECT "[[light]]\nshadows = true\nshadow_map_size = 8192\n",
+    {"ShadowMapSizeTooLarge", CAMERA OBJECT "[[light]]\nshadows = true\nshadow_map_size = 8192\n",
      "scene.toml:8:19: light.0.shadow_map_size: must be between 16 and 4096 (got 8192)"},
 
     // Animation and [test].
