@@ -332,7 +332,8 @@ TEST_F(MeshLoader, UsemtlNamingNoMaterialIsReportedAtItsLineAndGetsAPlaceholder)
 TEST_F(MeshLoader, UsemtlLineNumbersCountLinesAsTinyobjloaderDoes) {
     write("looks.mtl", red_mtl);
     // "\r\n", a lone "\r" and a lone "\n" each end one line; the name is the first word.
-    for (const std::string& newline : {"\n", "\r\n", "\r"}) {
+    for (const char* line_end : {"\n", "\r\n", "\r"}) {
+        const std::string newline = line_end;
         std::string text = std::string(three_positions) + "\n  usemtl\tgone extra words\n";
         for (std::size_t at = text.find('\n'); at != std::string::npos;
              at = text.find('\n', at + newline.size()))

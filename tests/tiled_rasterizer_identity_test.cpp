@@ -91,7 +91,6 @@ struct RandomScene {
     bool lambert;
     // Lambert's uniforms: 0–2 directional and 0–2 point lights (some inside the mesh, where
     // fragments face away or sit at the light), an ambient term, and sometimes a Ka.
-    glm::mat4 world_from_object;
     LightUniforms lights;
     std::optional<glm::vec3> ambient_reflectance;
 };
@@ -120,7 +119,6 @@ RandomScene make_scene(std::uint32_t seed) {
     s.settings.cull = raster::FaceCull(rng() % 3);
     s.settings.mirrored = transform.mirrors();
     s.lambert = rng() % 2;
-    s.world_from_object = world_from_object;
     s.lights.ambient = glm::vec3(uniform(rng, 0, 0.2f));
     for (int k = int(rng() % 3); k > 0; --k)
         s.lights.directional.push_back(

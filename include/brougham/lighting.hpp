@@ -38,6 +38,12 @@ struct LightUniforms {
     glm::vec3 ambient{0, 0, 0}; // summed ambient radiance
     std::vector<DirectionalLightUniform> directional;
     std::vector<PointLightUniform> point;
+
+    bool any_shadowed() const {
+        for (const DirectionalLightUniform& l : directional)
+            if (l.shadow) return true;
+        return false;
+    }
 };
 
 // The light arriving at a world-space point from one light: unit direction toward it and its

@@ -52,10 +52,10 @@ struct LambertShader {
 
     // The same shader on eight fragments (raster::SpanShader): `fragment`'s operations, in its
     // order, one lane per float — so each lane has fragment's bits. Materials with maps or a
-    // cut-out take `fragment` lane by lane.
+    // cut-out, and shadowed lights, take `fragment` lane by lane.
     void fragment_span(const raster::FragmentSpan<Varyings>& s, raster::SpanColors& out) const {
         constexpr int W = raster::FragmentSpan<Varyings>::width;
-        if (maps.alpha_tested()) {
+        if (maps.alpha_tested() || lights.any_shadowed()) {
             shade_lanes_one_by_one(s, out);
             return;
         }
