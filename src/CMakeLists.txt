@@ -13,15 +13,18 @@ target_include_directories(brougham_core PUBLIC
 target_compile_features(brougham_core PUBLIC cxx_std_20)
 # Determinism (DESIGN §6): no contraction into FMA, here and in consumers that instantiate the
 # header-only raster loop with their own shaders. No -ffast-math, no -march=native.
-# -fno-math-errno changes no result (sqrt is still the IEEE square root; only errno is not
-# set on a negative argument) but lets the 8-lane loops of the pixel stage vectorize a sqrt.
-target_compile_options(brougham_core PUBLIC -ffp-contract=off -fno-math-errno)
+# -fno-math-errno and -fno-trapping-math change no result — sqrt is still the IEEE square root
+# and every operation still rounds the same — they only drop errno and floating-point traps
+# (which nothing here enables), so the 8-lane shader loops can vectorize a sqrt and a select.
+target_compile_options(brougham_core PUBLIC -ffp-contract=off -fno-math-errno -fno-trapping-math)
 target_link_libraries(brougham_core
   PUBLIC glm::glm TBB::tbb
-  PRIVATE $<BUILD_INTERFACE:brougham_warnings> PkgConfig::OIIO PkgConfig::STB)
+  PRIVATE $<BUILD_INTERFACE:brougham_warnings> PkgConfig::OIIO PkgConfig::STB ZLIB::ZLIB)
 # BROUGHAM_VENDORED_PARSERS (the asan and fuzz presets, docs/robustness.md): compile
 # tinyobjloader and toml++ from their headers into brougham_core instead of linking Debian's
 # uninstrumented shared libraries, so sanitizers and fuzzer coverage reach inside them.
+# stb_image_write's implementation is third-party code compiled here: not held to our warnings.
+set_source_files_properties(png_encoder.cpp PROPERTIES COMPILE_OPTIONS -w)
 option(BROUGHAM_VENDORED_PARSERS "Compile tinyobjloader and toml++ from their headers" OFF)
 if(BROUGHAM_VENDORED_PARSERS)
   target_sources(brougham_core PRIVATE vendored/tinyobjloader_implementation.cpp)

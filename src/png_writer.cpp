@@ -1,8 +1,6 @@
-// PNG output through stb_image_write: encoded into memory, then written atomically.
+// PNG output: encoded into memory (png_encoder.cpp), then written atomically.
 #include <cstring>
 #include <string>
-
-#include <stb_image_write.h>
 
 #include "brougham/atomic_file.hpp"
 #include "brougham/diagnostics.hpp"
@@ -10,26 +8,6 @@
 #include "image_file_formats.hpp"
 
 namespace brougham {
-
-namespace formats {
-
-namespace {
-void append_bytes(void* context, void* data, int size) {
-    auto* out = static_cast<std::vector<std::byte>*>(context);
-    const auto* first = static_cast<const std::byte*>(data);
-    out->insert(out->end(), first, first + size);
-}
-} // namespace
-
-std::vector<std::byte> encode_png(const std::uint8_t* pixels, int width, int height, int channels) {
-    std::vector<std::byte> png;
-    if (stbi_write_png_to_func(append_bytes, &png, width, height, channels, pixels,
-                               width * channels) == 0)
-        throw Error("stb_image_write could not encode the PNG");
-    return png;
-}
-
-} // namespace formats
 
 namespace {
 

@@ -47,9 +47,31 @@ Thresholds build_thresholds() {
     return thresholds;
 }
 
-const Thresholds& encode_thresholds() {
-    static const Thresholds thresholds = build_thresholds();
-    return thresholds;
+// The encoder: the thresholds, and for each float "bucket" (floats in [0, 1) sharing their
+// top 16 bits: sign, exponent and 7 mantissa bits) the code of the bucket's smallest float.
+// A value's code is its bucket's code plus the thresholds inside the bucket at or below it —
+// rarely more than one step — so encoding is a table load and a short scan, with exactly the
+// result of counting thresholds.
+constexpr std::uint32_t bucket_shift = 16;
+constexpr std::size_t bucket_count = std::bit_cast<std::uint32_t>(1.0f) >> bucket_shift;
+
+struct EncodeTable {
+    Thresholds thresholds;
+    std::array<std::uint8_t, bucket_count> bucket_code;
+};
+
+const EncodeTable& encode_table() {
+    static const EncodeTable table = [] {
+        EncodeTable t{build_thresholds(), {}};
+        for (std::size_t b = 0; b < bucket_count; ++b) {
+            const float first = std::bit_cast<float>(std::uint32_t(b) << bucket_shift);
+            t.bucket_code[b] =
+                std::uint8_t(std::upper_bound(t.thresholds.begin(), t.thresholds.end(), first) -
+                             t.thresholds.begin());
+        }
+        return t;
+    }();
+    return table;
 }
 
 using DecodeTable = std::array<float, 256>;
@@ -64,17 +86,19 @@ const DecodeTable& decode_table() {
     return table;
 }
 
-std::uint8_t encode_with(const Thresholds& thresholds, float linear) {
+std::uint8_t encode_with(const EncodeTable& table, float linear) {
     if (!(linear > 0.0f)) return 0; // also NaN
     if (linear >= 1.0f) return 255;
-    const auto it = std::upper_bound(thresholds.begin(), thresholds.end(), linear);
-    return std::uint8_t(it - thresholds.begin());
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(linear);
+    unsigned code = table.bucket_code[bits >> bucket_shift];
+    while (code < 255 && table.thresholds[code] <= linear) ++code;
+    return std::uint8_t(code);
 }
 
 } // namespace
 
 std::uint8_t encode_srgb(float linear) {
-    return encode_with(encode_thresholds(), linear);
+    return encode_with(encode_table(), linear);
 }
 
 float decode_srgb(std::uint8_t code) {
@@ -91,7 +115,7 @@ std::size_t encode_pixels(std::span<const glm::vec3> pixels, float exposure_stop
                           PixelEncoding encoding, std::span<std::uint8_t> out) {
     if (out.size() != pixels.size() * 3)
         throw std::invalid_argument("encode_pixels: output must hold 3 bytes per pixel");
-    const Thresholds& thresholds = encode_thresholds();
+    const EncodeTable& table = encode_table();
     const float scale = std::exp2(exposure_stops);
     std::size_t nan_count = 0;
     for (std::size_t i = 0; i < pixels.size(); ++i) {
@@ -99,7 +123,7 @@ std::size_t encode_pixels(std::span<const glm::vec3> pixels, float exposure_stop
             const float value = pixels[i][c] * scale;
             if (std::isnan(value)) ++nan_count;
             out[3 * i + std::size_t(c)] = encoding == PixelEncoding::srgb
-                                              ? encode_with(thresholds, value)
+                                              ? encode_with(table, value)
                                               : quantize_unorm8(value);
         }
     }

@@ -62,6 +62,12 @@ TEST(SrgbEncode, TableEqualsRoundedDefinitionEverywhere) {
         const float x = std::bit_cast<float>(bits);
         ASSERT_EQ(encode_srgb(x), expected_code(x)) << "x = " << x;
     }
+    // Both sides of every 2^16-float step, where the encoder's bucket table changes entry.
+    for (std::uint32_t bits = 1u << 16; bits < one; bits += 1u << 16)
+        for (const std::uint32_t b : {bits - 1, bits, bits + 1}) {
+            const float x = std::bit_cast<float>(b);
+            ASSERT_EQ(encode_srgb(x), expected_code(x)) << "x = " << x << " at a bucket edge";
+        }
 }
 
 TEST(SrgbEncodePixels, ExposureScalesBeforeEncodeAndNaNsAreCounted) {

@@ -66,10 +66,12 @@ struct LambertShader {
         for (int i = 0; i < W; ++i) {
             const float x = v[Nrm][i], y = v[Nrm + 1][i], z = v[Nrm + 2][i];
             const float length = std::sqrt((x * x + y * y) + z * z);
+            // Divided in every lane (0/0 is a quiet NaN, discarded) so the loop has no branch.
+            const float ux = x / length, uy = y / length, uz = z / length;
             const bool nonzero = length > 0;
-            nx[i] = nonzero ? x / length : 0.0f;
-            ny[i] = nonzero ? y / length : 0.0f;
-            nz[i] = nonzero ? z / length : 0.0f;
+            nx[i] = nonzero ? ux : 0.0f;
+            ny[i] = nonzero ? uy : 0.0f;
+            nz[i] = nonzero ? uz : 0.0f;
         }
         if (!s.front_facing)
             for (int i = 0; i < W; ++i) nx[i] = -nx[i], ny[i] = -ny[i], nz[i] = -nz[i];
@@ -93,10 +95,13 @@ struct LambertShader {
                 const float d =
                     (nx[i] * (ox / distance) + ny[i] * (oy / distance)) + nz[i] * (oz / distance);
                 const float m = 0.0f < d ? d : 0.0f;
+                const float r = lr[i] + m * (l.intensity.r / d2),
+                            g = lg[i] + m * (l.intensity.g / d2),
+                            b = lb[i] + m * (l.intensity.b / d2);
                 const bool lit = d2 > 0.0f; // a point at the light receives nothing
-                lr[i] = lit ? lr[i] + m * (l.intensity.r / d2) : lr[i];
-                lg[i] = lit ? lg[i] + m * (l.intensity.g / d2) : lg[i];
-                lb[i] = lit ? lb[i] + m * (l.intensity.b / d2) : lb[i];
+                lr[i] = lit ? r : lr[i];
+                lg[i] = lit ? g : lg[i];
+                lb[i] = lit ? b : lb[i];
             }
         // albedo = Kd · vertex colour (· a white texel, which changes no bit).
         for (int i = 0; i < W; ++i) {
