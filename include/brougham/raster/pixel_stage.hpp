@@ -129,9 +129,10 @@ void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
     float cx[W], depth[W];
     for (int i = 0; i < W; ++i) cx[i] = float(x0 + i) + 0.5f;
     for (int i = 0; i < W; ++i) depth[i] = depth_at(tri.depth, cx[i], cy);
+    bool nearer[W];
+    for (int i = 0; i < W; ++i) nearer[i] = depth[i] < target.depths[first + std::size_t(i)];
     std::uint32_t passed = 0;
-    for (int i = 0; i < W; ++i)
-        passed |= std::uint32_t(depth[i] < target.depths[first + std::size_t(i)]) << i;
+    for (int i = 0; i < W; ++i) passed |= std::uint32_t(nearer[i]) << i;
     passed &= covered;
     if (!passed) return;
 
@@ -164,6 +165,13 @@ void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
             out.r[i] = color->r, out.g[i] = color->g, out.b[i] = color->b, out.a[i] = color->a;
             out.kept |= 1u << i;
         }
+    }
+    if (out.kept == 0xffu) { // the whole span: straight stores
+        for (int i = 0; i < W; ++i) target.depths[first + std::size_t(i)] = depth[i];
+        for (int i = 0; i < W; ++i) target.object_ids[first + std::size_t(i)] = settings.object_id;
+        for (int i = 0; i < W; ++i)
+            target.colors[first + std::size_t(i)] = {out.r[i], out.g[i], out.b[i], out.a[i]};
+        return;
     }
     for (std::uint32_t lanes = out.kept; lanes != 0; lanes &= lanes - 1) {
         const int i = std::countr_zero(lanes);
