@@ -1,7 +1,7 @@
-// The 8-lane form of a shader against its one-fragment form: lane i of fragment_span must give
-// exactly the bits of fragment(span.fragment(i)) (raster/shader.hpp, SpanShader), including
-// the corner cases random scenes rarely reach — a zero normal, a back face, a fragment exactly
-// at a point light, a normal facing away from every light.
+// The span (lane-parallel) form of a shader against its one-fragment form: lane i of fragment_span
+// must give exactly the bits of fragment(span.fragment(i)) (raster/shader.hpp, SpanShader),
+// including the corner cases random scenes rarely reach — a zero normal, a back face, a fragment
+// exactly at a point light, a normal facing away from every light.
 
 #include <bit>
 #include <cstdint>
@@ -17,6 +17,7 @@ namespace brougham {
 namespace {
 
 using Span = raster::FragmentSpan<SurfaceVaryings>;
+constexpr std::uint32_t all_lanes = (1u << Span::width) - 1;
 
 std::uint32_t bits_of(float f) {
     return std::bit_cast<std::uint32_t>(f);
@@ -64,7 +65,7 @@ Span random_span(std::mt19937& rng) {
     }
     span.y = 0.5f;
     span.front_facing = rng() % 2;
-    span.lanes = std::uint32_t(rng() % 256);
+    span.lanes = std::uint32_t(rng()) & all_lanes;
     return span;
 }
 
@@ -81,9 +82,9 @@ TEST(ShaderSpan, LambertLanesEqualTheOneFragmentShaderAtCornerCases) {
     std::mt19937 rng(11);
     LambertShader shader = lit_shader(rng, false);
     Span span = random_span(rng);
-    span.lanes = 0xffu;
+    span.lanes = all_lanes;
     // Lane 0: a zero normal. Lane 1: exactly at the second point light. Lane 2: a normal facing
-    // away from every light. Lane 3: a tiny normal (length underflows to zero in float).
+    // away from every light. Lane 3: a tiny normal (its squared length underflows to zero).
     for (int k = 3; k < 6; ++k) span.varyings[k][0] = 0.0f;
     span.varyings[0][1] = 0.5f, span.varyings[1][1] = 0.25f, span.varyings[2][1] = -1.0f;
     span.varyings[3][3] = 1e-30f, span.varyings[4][3] = 0.0f, span.varyings[5][3] = 0.0f;
@@ -101,7 +102,7 @@ TEST(ShaderSpan, LambertWithMapsTakesTheOneFragmentPath) {
     LambertShader shader = lit_shader(rng, false);
     shader.maps.dissolve = 0.25f;
     Span span = random_span(rng);
-    span.lanes = 0xffu;
+    span.lanes = all_lanes;
     raster::SpanColors out;
     shader.fragment_span(span, out);
     EXPECT_EQ(out.kept, 0u);

@@ -5,7 +5,7 @@
 //   shade once at the pixel centre → write colour, depth and object id of the samples that
 //   passed (nothing when the shader discards).
 // Both rasterizers call this with the same coverage mask, so they write the same bits.
-// shade_span_1x is the same stage for up to 8 adjacent pixels of one row at 1×: depth, the
+// shade_span_1x is the same stage for span_width adjacent pixels of one row at 1×: depth, the
 // depth test and the varyings are evaluated lane by lane with the very expressions of
 // shade_pixel (so each lane gets the same bits), in fixed-width loops the compiler vectorizes;
 // only the shader itself still runs one fragment at a time.
@@ -109,12 +109,12 @@ void shade_pixel(const S& shader, const SetupTriangle<N>& tri, int x, int y, std
     }
 }
 
-// Pixels per span: one row of an 8×8 coverage block.
-inline constexpr int span_width = 8;
+// Pixels per span (raster/shader.hpp): half a row of an 8×8 coverage block.
+inline constexpr int span_width = span_lanes;
 
-// shade_pixel at 1× for pixels (x0 + i, y), i in [0, 8), whose bit i is set in `covered`.
-// Precondition: all 8 pixels lie inside the framebuffer row and inside the calling task's tile
-// (lanes that are not covered are still read, never written).
+// shade_pixel at 1× for pixels (x0 + i, y), i in [0, span_width), whose bit i is set in
+// `covered`. Precondition: all span_width pixels lie inside the framebuffer row and inside the
+// calling task's tile (lanes that are not covered are still read, never written).
 template <Shader S, int N>
 void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
                    std::uint32_t covered, const DrawSettings& settings, const RenderTarget& target,
@@ -166,7 +166,7 @@ void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
             out.kept |= 1u << i;
         }
     }
-    if (out.kept == 0xffu) { // the whole span: straight stores
+    if (out.kept == (1u << W) - 1) { // the whole span: straight stores
         for (int i = 0; i < W; ++i) target.depths[first + std::size_t(i)] = depth[i];
         for (int i = 0; i < W; ++i) target.object_ids[first + std::size_t(i)] = settings.object_id;
         for (int i = 0; i < W; ++i)

@@ -75,12 +75,16 @@ private:
     }
 };
 
-// Eight adjacent fragments of one triangle on one pixel row (1×), for shaders that also come
-// in an 8-lane form (see SpanShader). Component k of lane i is varyings[k][i]; only the lanes
+// Lanes per span. 4 = one SSE register (the x86-64 baseline this builds for): wider spans
+// waste more lanes on the small triangles of real meshes and buy nothing on SSE.
+inline constexpr int span_lanes = 4;
+
+// span_lanes adjacent fragments of one triangle on one pixel row (1×), for shaders that also come
+// in a span form (see SpanShader). Component k of lane i is varyings[k][i]; only the lanes
 // whose bit is set in `lanes` are shaded.
 template <class V>
 struct FragmentSpan {
-    static constexpr int width = 8;
+    static constexpr int width = span_lanes;
     static constexpr int components = varying_count<V>;
 
     float varyings[components > 0 ? components : 1][width];
@@ -109,10 +113,10 @@ struct FragmentSpan {
     }
 };
 
-// What an 8-lane shader writes: per lane an RGBA colour, and which lanes it kept (a lane it
+// What a span shader writes: per lane an RGBA colour, and which lanes it kept (a lane it
 // discards, or one not in FragmentSpan::lanes, has its bit clear).
 struct SpanColors {
-    float r[8], g[8], b[8], a[8];
+    float r[span_lanes], g[span_lanes], b[span_lanes], a[span_lanes];
     std::uint32_t kept = 0;
 };
 
@@ -129,7 +133,7 @@ concept Shader = requires(const S& s, const VertexAttributes& a,
         std::same_as<decltype(s.fragment(f)), std::optional<glm::vec4>>;
 };
 
-// A shader that also shades eight fragments at once. The contract: lane i of
+// A shader that also shades a span of fragments at once. The contract: lane i of
 // fragment_span(span, out) gives exactly the bits fragment(span.fragment(i)) gives — the
 // reference rasterizer calls `fragment`, the tiled one `fragment_span`, and the bit-identity
 // tests hold them to it. Written as fixed-width loops over lanes that the compiler vectorizes.

@@ -211,9 +211,10 @@ private:
     // 8-pixel grid (tiles are 64 wide), so a block row never leaves the tile; they are
     // classified from the edge functions' extremes over their pixel centres, and a partial
     // block gets its 64-bit coverage mask from 8-lane integer rows (raster/block_coverage.hpp).
-    // Each block row goes to the pixel stage as one span (shade_span_1x); a block cut short by
-    // the framebuffer's right edge goes pixel by pixel. Pixel order only matters within one
-    // triangle's fragments, which never overlap, so block and lane order do not change bits.
+    // Each block row goes to the pixel stage as spans of span_width pixels (shade_span_1x); a
+    // span cut short by the framebuffer's right edge goes pixel by pixel. Pixel order only matters
+    // within one triangle's fragments, which never overlap, so block and lane order do not change
+    // bits.
     template <Shader S, int N>
     static void rasterize_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, int tile_x0,
                                      int x_lo, int y_lo, int x_hi, int y_hi,
@@ -231,17 +232,21 @@ private:
                 const std::uint64_t mask = coverage == BlockCoverage::full
                                                ? full_block_mask(columns, rows)
                                                : edges.coverage_1x(bx, by, columns, rows);
-                for (int row = 0; row < rows; ++row) {
-                    const std::uint32_t span = std::uint32_t(mask >> (8 * row)) & 0xffu;
-                    if (span == 0) continue;
-                    if (columns == span_width) {
-                        shade_span_1x(shader, tri, bx, by + row, span, settings, target, fragments);
-                        continue;
+                constexpr std::uint32_t span_mask = (1u << span_width) - 1;
+                for (int row = 0; row < rows; ++row)
+                    for (int first = 0; first < block_size; first += span_width) {
+                        const std::uint32_t span =
+                            std::uint32_t(mask >> (8 * row + first)) & span_mask;
+                        if (span == 0) continue;
+                        if (first + span_width <= columns) {
+                            shade_span_1x(shader, tri, bx + first, by + row, span, settings, target,
+                                          fragments);
+                            continue;
+                        }
+                        for (std::uint32_t bits = span; bits != 0; bits &= bits - 1)
+                            shade_pixel(shader, tri, bx + first + std::countr_zero(bits), by + row,
+                                        1u, settings, target, fragments);
                     }
-                    for (std::uint32_t bits = span; bits != 0; bits &= bits - 1)
-                        shade_pixel(shader, tri, bx + std::countr_zero(bits), by + row, 1u,
-                                    settings, target, fragments);
-                }
             }
         }
     }

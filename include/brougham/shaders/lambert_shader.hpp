@@ -50,7 +50,7 @@ struct LambertShader {
         return glm::vec4(color, 1.0f);
     }
 
-    // The same shader on eight fragments (raster::SpanShader): `fragment`'s operations, in its
+    // The same shader on a span of fragments (raster::SpanShader): `fragment`'s operations, in its
     // order, one lane per float — so each lane has fragment's bits. Materials with maps or a
     // cut-out, and shadowed lights, take `fragment` lane by lane.
     void fragment_span(const raster::FragmentSpan<Varyings>& s, raster::SpanColors& out) const {
