@@ -52,12 +52,13 @@ struct SetupTriangle {
 
 namespace detail {
 
-// Fits f = c + a(x − rx) + b(y − ry) through three (x, y, f) points; `area` is
-// (x1−x0)(y2−y0) − (x2−x0)(y1−y0), non-zero.
-inline Plane fit_plane(const std::array<double, 3>& x, const std::array<double, 3>& y, double area,
-                       double f0, double f1, double f2, float rx, float ry) {
-    const double a = ((f1 - f0) * (y[2] - y[0]) - (f2 - f0) * (y[1] - y[0])) / area;
-    const double b = ((f2 - f0) * (x[1] - x[0]) - (f1 - f0) * (x[2] - x[0])) / area;
+// Fits f = c + a(x − rx) + b(y − ry) through three (x, y, f) points; `inv_area` is
+// 1 / ((x1−x0)(y2−y0) − (x2−x0)(y1−y0)), formed once per triangle: one division serves all its
+// planes (in double, so a and b are within an ulp of the quotient before they round to float).
+inline Plane fit_plane(const std::array<double, 3>& x, const std::array<double, 3>& y,
+                       double inv_area, double f0, double f1, double f2, float rx, float ry) {
+    const double a = ((f1 - f0) * (y[2] - y[0]) - (f2 - f0) * (y[1] - y[0])) * inv_area;
+    const double b = ((f2 - f0) * (x[1] - x[0]) - (f1 - f0) * (x[2] - x[0])) * inv_area;
     const double c = f0 + a * (double(rx) - x[0]) + b * (double(ry) - y[0]);
     return {float(a), float(b), float(c), rx, ry};
 }
@@ -128,10 +129,10 @@ SetupOutcome setup_triangle(const ClipVertex<N>& c0, const ClipVertex<N>& c1,
         px[i] = double(out.vertices[i].x) / double(subpixel_scale);
         py[i] = double(out.vertices[i].y) / double(subpixel_scale);
     }
-    const double area = double(area2) / double(subpixel_scale * subpixel_scale);
+    const double inv_area = double(subpixel_scale * subpixel_scale) / double(area2);
     const float rx = float(out.min_x), ry = float(out.min_y);
     const auto plane_of = [&](const std::array<float, 3>& f) {
-        return detail::fit_plane(px, py, area, f[order[0]], f[order[1]], f[order[2]], rx, ry);
+        return detail::fit_plane(px, py, inv_area, f[order[0]], f[order[1]], f[order[2]], rx, ry);
     };
     out.depth = plane_of(z);
     out.inv_w = plane_of(inv_w);
