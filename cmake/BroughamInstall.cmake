@@ -5,6 +5,7 @@ include(CMakePackageConfigHelpers)
 install(DIRECTORY include/brougham TYPE INCLUDE)
 install(TARGETS brougham_core EXPORT broughamTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS brougham RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS brougham_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/brougham)
 install(EXPORT broughamTargets NAMESPACE brougham::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/brougham)
 configure_package_config_file(cmake/broughamConfig.cmake.in

@@ -2,6 +2,7 @@
 file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER core_sources EXCLUDE REGEX "/cli/")
 list(FILTER core_sources EXCLUDE REGEX "/vendored/")
+list(FILTER core_sources EXCLUDE REGEX "/oiio_plugin/")
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/brougham/version.hpp @ONLY)
 
 add_library(brougham_core STATIC ${core_sources})
@@ -10,6 +11,7 @@ target_include_directories(brougham_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(brougham_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}) # private headers
 target_compile_features(brougham_core PUBLIC cxx_std_20)
 # Determinism (DESIGN §6): no contraction into FMA, here and in consumers that instantiate the
 # header-only raster loop with their own shaders. No -ffast-math, no -march=native.
@@ -19,7 +21,26 @@ target_compile_features(brougham_core PUBLIC cxx_std_20)
 target_compile_options(brougham_core PUBLIC -ffp-contract=off -fno-math-errno -fno-trapping-math)
 target_link_libraries(brougham_core
   PUBLIC glm::glm TBB::tbb
-  PRIVATE $<BUILD_INTERFACE:brougham_warnings> PkgConfig::OIIO PkgConfig::STB ZLIB::ZLIB)
+  PRIVATE $<BUILD_INTERFACE:brougham_warnings> PkgConfig::STB ZLIB::ZLIB ${CMAKE_DL_LIBS})
+
+# The OpenImageIO plugin (src/oiio_plugin/oiio_plugin.hpp): a module loaded on first use, so
+# a process that never touches EXR, textures or compare never loads OpenImageIO's ~260
+# libraries. It carries its own copies of the few brougham helpers it calls, all hidden.
+set(oiio_plugin_dir ${PROJECT_BINARY_DIR}/lib/brougham)
+file(GLOB oiio_plugin_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/oiio_plugin/*.cpp)
+add_library(brougham_oiio MODULE ${oiio_plugin_sources} diagnostics.cpp atomic_file.cpp srgb.cpp)
+target_include_directories(brougham_oiio PRIVATE
+  ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(brougham_oiio PRIVATE cxx_std_20)
+target_link_libraries(brougham_oiio PRIVATE brougham_warnings glm::glm PkgConfig::OIIO)
+set_target_properties(brougham_oiio PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${oiio_plugin_dir}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_dependencies(brougham_core brougham_oiio)
+# Where the loader looks (src/oiio_plugin_loader.cpp): beside an installed executable, in this
+# build tree, in the configured install prefix.
+set_source_files_properties(oiio_plugin_loader.cpp PROPERTIES COMPILE_DEFINITIONS
+  "BROUGHAM_OIIO_PLUGIN_LIBDIR=\"${CMAKE_INSTALL_LIBDIR}/brougham\";BROUGHAM_OIIO_PLUGIN_BUILD_DIR=\"${oiio_plugin_dir}\";BROUGHAM_OIIO_PLUGIN_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/brougham\"")
 # BROUGHAM_VENDORED_PARSERS (the asan and fuzz presets, docs/robustness.md): compile
 # tinyobjloader and toml++ from their headers into brougham_core instead of linking Debian's
 # uninstrumented shared libraries, so sanitizers and fuzzer coverage reach inside them.

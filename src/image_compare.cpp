@@ -12,10 +12,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include "brougham/diagnostics.hpp"
+#include "oiio_plugin/oiio_plugin.hpp"
 
 namespace brougham {
 
@@ -128,30 +126,29 @@ CompareResult compare_images(const FloatImage& new_image, const FloatImage& refe
         return result;
     }
 
-    OIIO::ImageSpec spec(new_image.width, new_image.height, int(nch), OIIO::TypeDesc::FLOAT);
-    const OIIO::ImageBuf buf_a(spec, a.data()), buf_b(spec, b.data());
-    const OIIO::ImageBufAlgo::CompareResults stats =
-        OIIO::ImageBufAlgo::compare(buf_a, buf_b, float(thresholds.fail), float(thresholds.warn));
+    const oiio_plugin::CompareStats stats =
+        oiio_plugin::functions().compare(a.data(), b.data(), new_image.width, new_image.height,
+                                         int(nch), float(thresholds.fail), float(thresholds.warn));
     if (unmatched_pixels > 0) {
         result.mean_error = result.rms_error = result.max_error = infinity;
         result.psnr = -infinity;
     } else {
-        result.mean_error = stats.meanerror;
+        result.mean_error = stats.mean_error;
         result.rms_error = stats.rms_error;
-        result.psnr = stats.PSNR;
-        result.max_error = stats.maxerror;
-        result.max_x = stats.maxx;
-        result.max_y = stats.maxy;
-        result.max_channel = new_image.channels[std::size_t(stats.maxc)];
+        result.psnr = stats.psnr;
+        result.max_error = stats.max_error;
+        result.max_x = stats.max_x;
+        result.max_y = stats.max_y;
+        result.max_channel = new_image.channels[std::size_t(stats.max_channel)];
     }
     // OIIO's nwarn counts every pixel above `warn`, failing ones included.
-    result.failing_pixels = std::size_t(stats.nfail) + unmatched_pixels;
-    result.warning_pixels = stats.nwarn > stats.nfail ? std::size_t(stats.nwarn - stats.nfail) : 0;
+    result.failing_pixels = stats.failing + unmatched_pixels;
+    result.warning_pixels = stats.warning > stats.failing ? stats.warning - stats.failing : 0;
 
     const double failing_limit = thresholds.fail_percent / 100.0 * double(n);
     if (double(result.failing_pixels) > failing_limit || result.max_error > thresholds.hard_fail)
         result.verdict = Verdict::failure;
-    else if (result.failing_pixels > 0 || stats.nwarn > 0)
+    else if (result.failing_pixels > 0 || stats.warning > 0)
         result.verdict = Verdict::warning;
     else
         result.verdict = Verdict::pass;
@@ -202,19 +199,16 @@ FloatImage make_heatmap(const FloatImage& new_image, const FloatImage& reference
         position[p] = float(std::min(t, 1.0));
     }
 
-    OIIO::ImageSpec spec(new_image.width, new_image.height, 1, OIIO::TypeDesc::FLOAT);
-    const OIIO::ImageBuf positions(spec, position.data());
-    const OIIO::ImageBuf colored = OIIO::ImageBufAlgo::color_map(positions, 0, options.color_map);
-    if (colored.has_error() || colored.nchannels() != 3)
-        throw Error("cannot draw a difference heatmap with colour map '" + options.color_map +
-                    "': " + colored.geterror());
-
     FloatImage heatmap;
     heatmap.width = new_image.width;
     heatmap.height = new_image.height;
     heatmap.channels = {"R", "G", "B"};
     heatmap.values.resize(n * 3);
-    colored.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, heatmap.values.data());
+    std::string reason;
+    if (!oiio_plugin::functions().color_map(position.data(), new_image.width, new_image.height,
+                                            options.color_map, heatmap.values.data(), reason))
+        throw Error("cannot draw a difference heatmap with colour map '" + options.color_map +
+                    "': " + reason);
     // Black means "equal" and nothing else: clear equal pixels, and lift a differing pixel
     // whose colour would quantize to black (maps that start at black) to the first grey.
     for (std::size_t p = 0; p < n; ++p) {

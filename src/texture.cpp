@@ -6,10 +6,9 @@
 #include <stdexcept>
 #include <system_error>
 
-#include <OpenImageIO/imageio.h>
-
 #include "brougham/diagnostics.hpp"
 #include "brougham/srgb.hpp"
+#include "oiio_plugin/oiio_plugin.hpp"
 
 namespace brougham {
 namespace {
@@ -126,35 +125,11 @@ Texture load_texture(const std::filesystem::path& path, ColorSpace space) {
     if (!std::filesystem::is_regular_file(path, ec))
         throw Error(where, std::filesystem::exists(path, ec) ? "cannot read texture: not a file"
                                                              : "cannot read texture: no such file");
-    auto input = OIIO::ImageInput::open(path.string());
-    if (!input) {
-        std::string reason = OIIO::geterror();
-        for (char& c : reason)
-            if (c == '\n') c = ' ';
-        throw Error(where, "cannot read texture: " + (reason.empty() ? "unknown format" : reason));
-    }
-    const OIIO::ImageSpec spec = input->spec();
-    const int width = spec.width, height = spec.height, channels = spec.nchannels;
-    if (width < 1 || height < 1 || channels < 1 || width > 65536 || height > 65536)
-        throw Error(where, "cannot read texture: unsupported size");
-    const bool is_8bit = spec.format == OIIO::TypeDesc::UINT8;
-    const bool is_float = spec.format.is_floating_point();
-    const std::size_t count = std::size_t(width) * std::size_t(height) * std::size_t(channels);
-    std::vector<float> values(count);
-    std::vector<std::uint8_t> codes;
-    bool ok;
-    if (is_8bit) {
-        codes.resize(count);
-        ok = input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, codes.data());
-    } else {
-        ok = input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, values.data());
-    }
-    if (!ok) {
-        std::string reason = input->geterror();
-        for (char& c : reason)
-            if (c == '\n') c = ' ';
-        throw Error(where, "cannot read texture: " + (reason.empty() ? "corrupt file" : reason));
-    }
+    const oiio_plugin::TexturePixels file = oiio_plugin::functions().read_texture_pixels(path);
+    const int width = file.width, height = file.height, channels = file.channels;
+    const bool is_8bit = file.is_8bit, is_float = file.is_float;
+    const std::vector<std::uint8_t>& codes = file.codes;
+    const std::vector<float>& values = file.values;
     const bool decode = space == ColorSpace::srgb && !is_float;
 
     // Convert: one value per channel, RGB through the sRGB decode for colour textures.

@@ -1,0 +1,68 @@
+#pragma once
+// The OpenImageIO plugin: everything brougham reads or writes through OpenImageIO lives in a
+// separate module, libbrougham_oiio.so, loaded the first time it is needed.
+//
+// Why: linking OpenImageIO pulls ~260 shared libraries into every process, and the dynamic
+// loader's relocations alone took ~175 ms before main — more than a whole 1080p render of the
+// bunny. A PNG render without textures never needs OpenImageIO, so it no longer pays for it.
+//
+// The module is found through the executable's run path (the build tree, or
+// <prefix>/lib/brougham when installed); brougham_core adds that run path to everything that
+// links it. Both sides are built from this tree by the same compiler, so the table below may
+// pass C++ types and exceptions (brougham::Error) across.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "brougham/image_io.hpp"
+#include "image_file_formats.hpp"
+
+namespace brougham::oiio_plugin {
+
+inline constexpr const char* module_name = "libbrougham_oiio.so";
+inline constexpr const char* entry_point = "brougham_oiio_plugin_v1";
+
+// A texture file's pixels as stored: 8-bit codes, or floats for every other type.
+struct TexturePixels {
+    int width = 0, height = 0, channels = 0;
+    bool is_8bit = false, is_float = false;
+    std::vector<std::uint8_t> codes; // is_8bit
+    std::vector<float> values;       // otherwise
+};
+
+// OIIO's ImageBufAlgo::compare over two w×h×channels float buffers.
+struct CompareStats {
+    double mean_error = 0, rms_error = 0, psnr = 0, max_error = 0;
+    int max_x = 0, max_y = 0, max_channel = 0;
+    std::size_t failing = 0, warning = 0; // above fail; above warn (failing ones included)
+};
+
+struct Functions {
+    WriteSummary (*write_exr)(const Image&, const std::filesystem::path&);
+    WriteSummary (*write_rgb)(const Image&, const std::filesystem::path&, formats::RgbStorage);
+    void (*write_float_image)(const FloatImage&, const std::filesystem::path&);
+    FloatImage (*read_image)(const std::filesystem::path&);
+    // Throws Error("<path>: cannot read texture: …").
+    TexturePixels (*read_texture_pixels)(const std::filesystem::path&);
+    CompareStats (*compare)(const float* a, const float* b, int width, int height, int channels,
+                            float fail, float warn);
+    // OIIO's ImageBufAlgo::color_map of w×h values in [0, 1] into rgb (3 floats per pixel);
+    // false with the reason in `error` when the map is unknown.
+    bool (*color_map)(const float* values, int width, int height, const std::string& map,
+                      float* rgb, std::string& error);
+};
+
+// In brougham_core: the module's functions, loading it on the first call (later calls reuse
+// it; safe from any thread). Throws Error naming the module and the loader's reason.
+const Functions& functions();
+
+// In the module (oiio_texture_pixels.cpp, oiio_image_algorithms.cpp).
+TexturePixels read_texture_pixels(const std::filesystem::path& path);
+CompareStats compare(const float* a, const float* b, int width, int height, int channels,
+                     float fail, float warn);
+bool color_map(const float* values, int width, int height, const std::string& map, float* rgb,
+               std::string& error);
+
+} // namespace brougham::oiio_plugin

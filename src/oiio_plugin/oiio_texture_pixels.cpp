@@ -1,0 +1,57 @@
+// Reading a texture file's pixels through OpenImageIO (PNG, JPEG, TGA, EXR, …). The
+// conversion to linear texels and the mip chain are brougham_core's (texture.cpp).
+
+#include <string>
+
+#include <OpenImageIO/imageio.h>
+
+#include "brougham/diagnostics.hpp"
+#include "oiio_plugin.hpp"
+
+namespace brougham::oiio_plugin {
+
+namespace {
+
+std::string one_line(std::string reason) {
+    for (char& c : reason)
+        if (c == '\n') c = ' ';
+    return reason;
+}
+
+} // namespace
+
+TexturePixels read_texture_pixels(const std::filesystem::path& path) {
+    const FileLoc where{path.string()};
+    auto input = OIIO::ImageInput::open(path.string());
+    if (!input) {
+        const std::string reason = one_line(OIIO::geterror());
+        throw Error(where, "cannot read texture: " + (reason.empty() ? "unknown format" : reason));
+    }
+    const OIIO::ImageSpec spec = input->spec();
+    TexturePixels pixels;
+    pixels.width = spec.width, pixels.height = spec.height, pixels.channels = spec.nchannels;
+    if (pixels.width < 1 || pixels.height < 1 || pixels.channels < 1 || pixels.width > 65536 ||
+        pixels.height > 65536)
+        throw Error(where, "cannot read texture: unsupported size");
+    pixels.is_8bit = spec.format == OIIO::TypeDesc::UINT8;
+    pixels.is_float = spec.format.is_floating_point();
+    const std::size_t count =
+        std::size_t(pixels.width) * std::size_t(pixels.height) * std::size_t(pixels.channels);
+    bool ok;
+    if (pixels.is_8bit) {
+        pixels.codes.resize(count);
+        ok =
+            input->read_image(0, 0, 0, pixels.channels, OIIO::TypeDesc::UINT8, pixels.codes.data());
+    } else {
+        pixels.values.resize(count);
+        ok = input->read_image(0, 0, 0, pixels.channels, OIIO::TypeDesc::FLOAT,
+                               pixels.values.data());
+    }
+    if (!ok) {
+        const std::string reason = one_line(input->geterror());
+        throw Error(where, "cannot read texture: " + (reason.empty() ? "corrupt file" : reason));
+    }
+    return pixels;
+}
+
+} // namespace brougham::oiio_plugin
