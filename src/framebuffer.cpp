@@ -1,8 +1,11 @@
 #include "brougham/framebuffer.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
+
+#include <emmintrin.h> // SSE2: part of the x86-64 baseline
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -34,23 +37,33 @@ constexpr int rows_per_band = 16;
 
 } // namespace
 
+// Fills [first, first + count) with `value` by non-temporal (streaming) stores: a cleared
+// buffer is not read before the raster stage overwrites part of it, so there is no point in
+// first reading every cache line of 58 MB (1080p) in, as ordinary stores must. Unaligned
+// head and tail elements are stored plainly. Writes values only: no arithmetic, same bytes.
+template <class T>
+void stream_fill(T* first, std::size_t count, T value) {
+    static_assert(16 % sizeof(T) == 0 && sizeof(T) <= 16);
+    constexpr std::size_t per_vector = 16 / sizeof(T);
+    T* last = first + count;
+    while (first != last && reinterpret_cast<std::uintptr_t>(first) % 16 != 0) *first++ = value;
+    T pattern[per_vector];
+    std::fill_n(pattern, per_vector, value);
+    const __m128i vector = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pattern));
+    for (; std::size_t(last - first) >= per_vector; first += per_vector)
+        _mm_stream_si128(reinterpret_cast<__m128i*>(first), vector);
+    while (first != last) *first++ = value;
+}
+
 void Framebuffer::clear_rows(glm::vec4 color, int y0, int y1) {
-    // Colour and depth: fill the band's first row, then copy it row by row (memcpy moves 16 or
-    // 32 bytes per instruction; a vec4 fill stores one float at a time). Ids and overdraw are
-    // zero bytes: memset.
     const std::size_t row = std::size_t(width_) * std::size_t(samples_);
-    glm::vec4* colors = colors_.data() + std::size_t(y0) * row;
-    float* depths = depths_.data() + std::size_t(y0) * row;
-    std::fill(colors, colors + row, color);
-    std::fill(depths, depths + row, 1.0f);
-    for (int y = y0 + 1; y < y1; ++y) {
-        std::memcpy(colors + std::size_t(y - y0) * row, colors, row * sizeof(glm::vec4));
-        std::memcpy(depths + std::size_t(y - y0) * row, depths, row * sizeof(float));
-    }
-    std::memset(object_ids_.data() + std::size_t(y0) * row, 0,
-                std::size_t(y1 - y0) * row * sizeof(std::uint32_t));
-    std::memset(overdraw_.data() + std::size_t(y0) * std::size_t(width_), 0,
-                std::size_t(y1 - y0) * std::size_t(width_) * sizeof(std::uint32_t));
+    const std::size_t first = std::size_t(y0) * row, count = std::size_t(y1 - y0) * row;
+    stream_fill(colors_.data() + first, count, color);
+    stream_fill(depths_.data() + first, count, 1.0f);
+    stream_fill(object_ids_.data() + first, count, std::uint32_t(0));
+    stream_fill(overdraw_.data() + std::size_t(y0) * std::size_t(width_),
+                std::size_t(y1 - y0) * std::size_t(width_), std::uint32_t(0));
+    _mm_sfence(); // streaming stores are weakly ordered: publish them before the band is done
 }
 
 void Framebuffer::clear(glm::vec4 color, int threads) {
