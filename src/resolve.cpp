@@ -1,7 +1,10 @@
 #include "brougham/resolve.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <limits>
+
+#include <emmintrin.h> // SSE2: part of the x86-64 baseline
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -33,6 +36,11 @@ struct PlanarDepth {
     }
 };
 
+// One float to memory without reading its cache line first (SSE2 movnti); the same bits.
+void stream_store(float* target, float value) {
+    _mm_stream_si32(reinterpret_cast<int*>(target), std::bit_cast<int>(value));
+}
+
 // Rows per parallel task: fixed, so the split never depends on the thread count (and each
 // pixel is independent anyway).
 constexpr int rows_per_band = 16;
@@ -45,13 +53,18 @@ void resolve_rows(const Framebuffer& fb, const PlanarDepth& planar, Image& out, 
     constexpr float nothing = std::numeric_limits<float>::infinity();
     const int samples = fb.samples();
     if (samples == 1) {
+        // Streaming stores (as in Framebuffer::clear): the image is written, not read, here.
         for (std::size_t p = first; p < last; ++p) {
             const bool drawn = depths[p] < 1.0f;
             // 0 + c, as the general mean computes it (−0 becomes +0, like every other sum).
-            out.color[p] = glm::vec3(0.0f) + glm::vec3(colors[p]);
-            out.coverage[p] = drawn ? 1.0f : 0.0f;
-            out.depth[p] = drawn ? float(planar(depths[p])) : nothing;
+            const glm::vec3 c = glm::vec3(0.0f) + glm::vec3(colors[p]);
+            stream_store(&out.color[p].r, c.r);
+            stream_store(&out.color[p].g, c.g);
+            stream_store(&out.color[p].b, c.b);
+            stream_store(&out.coverage[p], drawn ? 1.0f : 0.0f);
+            stream_store(&out.depth[p], drawn ? float(planar(depths[p])) : nothing);
         }
+        _mm_sfence();
         return;
     }
     const float inv_samples = 1.0f / float(samples);
