@@ -61,10 +61,12 @@ struct TriangleEdges {
     }
 
     // Bit (y − y0)·8 + (x − x0) set when the centre of pixel (x, y) of the block at (x0, y0) is
-    // inside; `width` and `height` (1..8) clip the block. Each row is evaluated as lanes of
-    // E_row + i·step_x: integer only, so any evaluation order gives the same bits.
-    std::uint64_t coverage_1x(int x0, int y0, int width, int height) const {
-        const std::int64_t sx0 = std::int64_t(x0) * subpixel_scale + half_pixel;
+    // inside, for the block's columns [first_column, first_column + width) and its first
+    // `height` rows (the rest are 0; first_column + width ≤ 8, height ≤ 8). Each row is
+    // evaluated as lanes of E_row + i·step_x: integer only, so any evaluation order gives the
+    // same bits.
+    std::uint64_t coverage_1x(int x0, int y0, int first_column, int width, int height) const {
+        const std::int64_t sx0 = std::int64_t(x0 + first_column) * subpixel_scale + half_pixel;
         const std::int64_t sy0 = std::int64_t(y0) * subpixel_scale + half_pixel;
         std::int64_t row[3], step_x[3], step_y[3];
         for (int k = 0; k < 3; ++k) {
@@ -81,7 +83,7 @@ struct TriangleEdges {
                                 (row[2] + i * step_x[2] >= 0);
                 bits |= std::uint32_t(in) << i;
             }
-            mask |= std::uint64_t(bits) << (8 * y);
+            mask |= std::uint64_t(bits) << (8 * y + first_column);
             for (int k = 0; k < 3; ++k) row[k] += step_y[k];
         }
         return mask;

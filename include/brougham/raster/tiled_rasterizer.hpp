@@ -226,12 +226,16 @@ private:
             const int rows = std::min(block_size, y_hi - by + 1);
             for (int bx = first_bx; bx <= x_hi; bx += block_size) {
                 const int columns = std::min(block_size, target.width - bx);
+                // The triangle's own columns of the block: coverage is only evaluated there.
+                const int first = std::max(x_lo - bx, 0);
+                const int last = std::min(x_hi - bx, columns - 1);
                 const BlockCoverage coverage =
-                    edges.classify(bx, by, bx + columns - 1, by + rows - 1);
+                    edges.classify(bx + first, by, bx + last, by + rows - 1);
                 if (coverage == BlockCoverage::none) continue;
+                const int width = last - first + 1;
                 const std::uint64_t mask = coverage == BlockCoverage::full
-                                               ? full_block_mask(columns, rows)
-                                               : edges.coverage_1x(bx, by, columns, rows);
+                                               ? full_block_mask(width, rows) << first
+                                               : edges.coverage_1x(bx, by, first, width, rows);
                 constexpr std::uint32_t span_mask = (1u << span_width) - 1;
                 for (int row = 0; row < rows; ++row)
                     for (int first = 0; first < block_size; first += span_width) {
