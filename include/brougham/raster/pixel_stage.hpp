@@ -121,8 +121,13 @@ void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
                    std::uint64_t& fragments) {
     constexpr int W = span_width;
     const std::size_t first = target.pixel(x0, y);
-    fragments += std::uint64_t(std::popcount(covered));
-    for (int i = 0; i < W; ++i) target.overdraw[first + std::size_t(i)] += (covered >> i) & 1u;
+    std::uint32_t count = 0; // a lane loop, not std::popcount: no POPCNT in the x86-64 baseline
+    for (int i = 0; i < W; ++i) {
+        const std::uint32_t lane = (covered >> i) & 1u;
+        target.overdraw[first + std::size_t(i)] += lane;
+        count += lane;
+    }
+    fragments += count;
 
     // Early depth test at the pixel centres (the 1× sample and shading point).
     const float cy = float(y) + 0.5f;
