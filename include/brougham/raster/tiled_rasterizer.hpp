@@ -211,7 +211,7 @@ private:
     // 8-pixel grid (tiles are 64 wide), so a block row never leaves the tile; they are
     // classified from the edge functions' extremes over their pixel centres, and a partial
     // block gets its 64-bit coverage mask from 8-lane integer rows (raster/block_coverage.hpp).
-    // Each block row goes to the pixel stage as spans of span_width pixels (shade_span_1x); a
+    // Each block row goes to the pixel stage as spans of span_lanes pixels (shade_span_1x); a
     // span cut short by the framebuffer's right edge goes pixel by pixel. Pixel order only matters
     // within one triangle's fragments, which never overlap, so block and lane order do not change
     // bits.
@@ -227,22 +227,23 @@ private:
             for (int bx = first_bx; bx <= x_hi; bx += block_size) {
                 const int columns = std::min(block_size, target.width - bx);
                 // The triangle's own columns of the block: coverage is only evaluated there.
-                const int first = std::max(x_lo - bx, 0);
-                const int last = std::min(x_hi - bx, columns - 1);
+                const int first_column = std::max(x_lo - bx, 0);
+                const int last_column = std::min(x_hi - bx, columns - 1);
                 const BlockCoverage coverage =
-                    edges.classify(bx + first, by, bx + last, by + rows - 1);
+                    edges.classify(bx + first_column, by, bx + last_column, by + rows - 1);
                 if (coverage == BlockCoverage::none) continue;
-                const int width = last - first + 1;
-                const std::uint64_t mask = coverage == BlockCoverage::full
-                                               ? full_block_mask(width, rows) << first
-                                               : edges.coverage_1x(bx, by, first, width, rows);
-                constexpr std::uint32_t span_mask = (1u << span_width) - 1;
+                const int width = last_column - first_column + 1;
+                const std::uint64_t mask =
+                    coverage == BlockCoverage::full
+                        ? full_block_mask(width, rows) << first_column
+                        : edges.coverage_1x(bx, by, first_column, width, rows);
+                constexpr std::uint32_t span_mask = (1u << span_lanes) - 1;
                 for (int row = 0; row < rows; ++row)
-                    for (int first = 0; first < block_size; first += span_width) {
+                    for (int first = 0; first < block_size; first += span_lanes) {
                         const std::uint32_t span =
                             std::uint32_t(mask >> (8 * row + first)) & span_mask;
                         if (span == 0) continue;
-                        if (first + span_width <= columns) {
+                        if (first + span_lanes <= columns) {
                             shade_span_1x(shader, tri, bx + first, by + row, span, settings, target,
                                           fragments);
                             continue;
