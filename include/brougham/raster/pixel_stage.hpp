@@ -5,7 +5,7 @@
 //   shade once at the pixel centre → write colour, depth and object id of the samples that
 //   passed (nothing when the shader discards).
 // Both rasterizers call this with the same coverage mask, so they write the same bits.
-// shade_span_1x is the same stage for span_width adjacent pixels of one row at 1×: depth, the
+// shade_span_1x is the same stage for span_lanes adjacent pixels of one row at 1×: depth, the
 // depth test and the varyings are evaluated lane by lane with the very expressions of
 // shade_pixel (so each lane gets the same bits), in fixed-width loops the compiler vectorizes;
 // only the shader itself still runs one fragment at a time.
@@ -109,17 +109,14 @@ void shade_pixel(const S& shader, const SetupTriangle<N>& tri, int x, int y, std
     }
 }
 
-// Pixels per span (raster/shader.hpp): half a row of an 8×8 coverage block.
-inline constexpr int span_width = span_lanes;
-
-// shade_pixel at 1× for pixels (x0 + i, y), i in [0, span_width), whose bit i is set in
-// `covered`. Precondition: all span_width pixels lie inside the framebuffer row and inside the
+// shade_pixel at 1× for pixels (x0 + i, y), i in [0, span_lanes), whose bit i is set in
+// `covered`. Precondition: all span_lanes pixels lie inside the framebuffer row and inside the
 // calling task's tile (lanes that are not covered are still read, never written).
 template <Shader S, int N>
 void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
                    std::uint32_t covered, const DrawSettings& settings, const RenderTarget& target,
                    std::uint64_t& fragments) {
-    constexpr int W = span_width;
+    constexpr int W = span_lanes;
     const std::size_t first = target.pixel(x0, y);
     std::uint32_t count = 0; // a lane loop, not std::popcount: no POPCNT in the x86-64 baseline
     for (int i = 0; i < W; ++i) {
@@ -163,13 +160,7 @@ void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
         shader.fragment_span(span, out);
         out.kept &= passed;
     } else {
-        for (std::uint32_t lanes = passed; lanes != 0; lanes &= lanes - 1) {
-            const int i = std::countr_zero(lanes);
-            const std::optional<glm::vec4> color = shader.fragment(span.fragment(i));
-            if (!color) continue; // discarded: no depth, no colour
-            out.r[i] = color->r, out.g[i] = color->g, out.b[i] = color->b, out.a[i] = color->a;
-            out.kept |= 1u << i;
-        }
+        shade_lanes_one_by_one(shader, span, out);
     }
     if (out.kept == (1u << W) - 1) { // the whole span: straight stores
         for (int i = 0; i < W; ++i) target.depths[first + std::size_t(i)] = depth[i];

@@ -12,6 +12,7 @@
 // The shader is a template parameter of the raster loop: no virtual call or std::function per
 // fragment, and a course exercise adds a shader without touching the rasterizer.
 
+#include <bit>
 #include <concepts>
 #include <cstdint>
 #include <cstring>
@@ -132,6 +133,22 @@ concept Shader = requires(const S& s, const VertexAttributes& a,
     requires std::same_as<decltype(s.fragment(f)), glm::vec4> ||
         std::same_as<decltype(s.fragment(f)), std::optional<glm::vec4>>;
 };
+
+// The span's lanes one at a time through `fragment` (a discarded lane's bit stays clear): the
+// pixel stage's path for a shader without a span form, and a span form's fallback for the
+// cases it does not cover.
+template <Shader S>
+void shade_lanes_one_by_one(const S& shader, const FragmentSpan<typename S::Varyings>& span,
+                            SpanColors& out) {
+    out.kept = 0;
+    for (std::uint32_t lanes = span.lanes; lanes != 0; lanes &= lanes - 1) {
+        const int i = std::countr_zero(lanes);
+        const std::optional<glm::vec4> color = shader.fragment(span.fragment(i));
+        if (!color) continue;
+        out.r[i] = color->r, out.g[i] = color->g, out.b[i] = color->b, out.a[i] = color->a;
+        out.kept |= 1u << i;
+    }
+}
 
 // A shader that also shades a span of fragments at once. The contract: lane i of
 // fragment_span(span, out) gives exactly the bits fragment(span.fragment(i)) gives — the

@@ -56,7 +56,7 @@ struct LambertShader {
     void fragment_span(const raster::FragmentSpan<Varyings>& s, raster::SpanColors& out) const {
         constexpr int W = raster::FragmentSpan<Varyings>::width;
         if (maps.alpha_tested() || lights.any_shadowed()) {
-            shade_lanes_one_by_one(s, out);
+            raster::shade_lanes_one_by_one(*this, s, out);
             return;
         }
         const auto& v = s.varyings;
@@ -119,19 +119,6 @@ struct LambertShader {
             }
         }
         out.kept = s.lanes;
-    }
-
-private:
-    void shade_lanes_one_by_one(const raster::FragmentSpan<Varyings>& s,
-                                raster::SpanColors& out) const {
-        out.kept = 0;
-        for (std::uint32_t lanes = s.lanes; lanes != 0; lanes &= lanes - 1) {
-            const int i = std::countr_zero(lanes);
-            const std::optional<glm::vec4> color = fragment(s.fragment(i));
-            if (!color) continue;
-            out.r[i] = color->r, out.g[i] = color->g, out.b[i] = color->b, out.a[i] = color->a;
-            out.kept |= 1u << i;
-        }
     }
 };
 
