@@ -19,13 +19,6 @@ using namespace brougham::testing_support;
 
 namespace {
 
-int count_lines_starting(const std::string& text, const std::string& prefix) {
-    std::istringstream in(text);
-    int n = 0;
-    for (std::string line; std::getline(in, line);) n += line.starts_with(prefix);
-    return n;
-}
-
 // Twelve frames at 12 fps: a cube keyframed (slerp and lerp) and a torus spinning about y.
 // `animation` and `test` are the first lines, so tests can replace them; meshes by absolute path.
 std::string animated_scene(const std::string& animation = "[animation]\nfps = 12\nframes = 12\n",

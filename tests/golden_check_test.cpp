@@ -25,13 +25,6 @@ using namespace brougham::testing_support;
 
 namespace {
 
-int count_lines_starting(const std::string& text, const std::string& prefix) {
-    std::istringstream in(text);
-    int n = 0;
-    for (std::string line; std::getline(in, line);) n += line.starts_with(prefix);
-    return n;
-}
-
 // The showcase scene at 160×90, meshes by absolute path, optionally with the cube recoloured.
 void write_scene(const fs::path& file, bool recolour = false) {
     std::string text = read_file(fs::path(BROUGHAM_SOURCE_DIR) / "scenes" / "showcase.toml");

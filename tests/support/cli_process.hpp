@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,14 @@ struct ProcessResult {
     int exit_code = -1;
     std::string out, err;
 };
+
+// How many lines of a command's output start with `prefix`.
+inline int count_lines_starting(const std::string& text, const std::string& prefix) {
+    std::istringstream in(text);
+    int n = 0;
+    for (std::string line; std::getline(in, line);) n += line.starts_with(prefix);
+    return n;
+}
 
 inline std::string read_file(const std::filesystem::path& p) {
     std::ifstream in(p, std::ios::binary);
