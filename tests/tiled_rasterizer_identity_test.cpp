@@ -14,9 +14,12 @@
 
 #include "brougham/camera.hpp"
 #include "brougham/mesh_bounds.hpp"
+#include "brougham/shaders/blinn_phong_shader.hpp"
 #include "brougham/shaders/depth_shader.hpp"
 #include "brougham/shaders/lambert_shader.hpp"
+#include "brougham/shaders/normals_shader.hpp"
 #include "brougham/shaders/unlit_shader.hpp"
+#include "brougham/texture.hpp"
 #include "brougham/transform.hpp"
 
 namespace brougham {
@@ -162,6 +165,61 @@ TEST(TiledRasterizerIdentity, MatchesReferenceBitForBitOnRandomScenes) {
             << "overdraw differs, seed " << seed;
         ASSERT_TRUE(same_bits(expected.object_ids(), got.object_ids()))
             << "ids differ, seed " << seed;
+    }
+}
+
+// `S` with its varyings_read() and span form hidden: every plane is fitted and interpolated,
+// and every fragment goes through `fragment`.
+template <class S>
+struct ReadingEveryVarying {
+    using Varyings = typename S::Varyings;
+    S shader;
+    raster::ShadedVertex<Varyings> vertex(const raster::VertexAttributes& in) const {
+        return shader.vertex(in);
+    }
+    std::optional<glm::vec4> fragment(const raster::Fragment<Varyings>& f) const {
+        return shader.fragment(f);
+    }
+};
+
+template <class S>
+void expect_reading_less_changes_nothing(const RandomScene& s, const S& shader, const char* name,
+                                         std::uint32_t seed) {
+    raster::DrawStats stats;
+    Framebuffer expected(s.width, s.height, s.samples), got(s.width, s.height, s.samples);
+    raster::ReferenceRasterizer{}.draw(s.mesh, ReadingEveryVarying<S>{shader}, s.settings, expected,
+                                       stats);
+    raster::TiledRasterizer(2).draw(s.mesh, shader, s.settings, got, stats);
+    EXPECT_TRUE(same_bits(expected.colors(), got.colors())) << name << ", seed " << seed;
+    EXPECT_TRUE(same_bits(expected.depths(), got.depths())) << name << ", seed " << seed;
+}
+
+// Set-up fits planes only for the varyings a shader reads (varyings_read_by): each built-in
+// shader, with and without a texture and point lights, drawn that way by the tiled rasterizer
+// gives the bits of the same shader reading every varying through the reference.
+TEST(TiledRasterizerIdentity, FittingOnlyTheVaryingsAShaderReadsChangesNoBit) {
+    EXPECT_EQ(LambertShader{}.varyings_read(), surface_normal_read | surface_color_read)
+        << "no texture and no point light: no uv and no world position";
+    const Texture checker(2, 2, {{1, 1, 1, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {1, 1, 1, 1}});
+    for (std::uint32_t seed = 3000; seed < 3040; ++seed) {
+        RandomScene s = make_scene(seed);
+        Rng rng(seed);
+        for (const glm::vec3& p : s.mesh.positions) s.mesh.uvs.push_back({p.x + p.z, p.y});
+        SurfaceMaps maps;
+        if (seed % 2) maps.color_texture = &checker;
+        LambertShader lambert{
+            s.clip_from_object, s.normal_matrix, {0.7f, 0.6f, 0.5f}, s.lights, s.world_from_object};
+        lambert.maps = maps;
+        expect_reading_less_changes_nothing(s, lambert, "lambert", seed);
+        const BlinnPhongShader blinn_phong{
+            s.clip_from_object, s.world_from_object, s.normal_matrix, {0, 0, 3}, {0.7f, 0.6f, 0.5f},
+            {0.5f, 0.5f, 0.5f}, uniform(rng, 1, 64), s.lights,        maps};
+        expect_reading_less_changes_nothing(s, blinn_phong, "blinn-phong", seed);
+        expect_reading_less_changes_nothing(
+            s, UnlitShader{s.clip_from_object, {1, 0.5f, 0.25f}, maps}, "unlit", seed);
+        expect_reading_less_changes_nothing(
+            s, NormalsShader{s.clip_from_object, s.normal_matrix, maps}, "normals", seed);
+        if (HasFailure()) return;
     }
 }
 

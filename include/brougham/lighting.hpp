@@ -44,6 +44,8 @@ struct LightUniforms {
             if (l.shadow) return true;
         return false;
     }
+    // Whether for_each_light reads the world position (point lights and shadow maps do).
+    bool reads_world_position() const { return !point.empty() || any_shadowed(); }
 };
 
 // The light arriving at a world-space point from one light: unit direction toward it and its

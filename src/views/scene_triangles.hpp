@@ -43,7 +43,8 @@ void for_each_setup_triangle(const Scene& scene, const SceneAssets& assets, int 
         settings.mirrored = glm::determinant(glm::mat3(world_from_object)) < 0;
         raster::DrawStats stats;
         raster::run_primitive_stage(vertices.data(), mesh.indices.data(), 0, mesh.triangle_count(),
-                                    viewport, settings, stats, emit);
+                                    viewport, settings, raster::varyings_read_by(shader), stats,
+                                    emit);
     }
 }
 

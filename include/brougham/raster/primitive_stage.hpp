@@ -18,11 +18,13 @@ inline bool is_finite(const glm::vec4& p) {
 }
 
 // Triangles [first, last) of the index buffer; calls emit(const SetupTriangle<N>&) for every
-// triangle that survives, in order (a clipped triangle may yield several).
+// triangle that survives, in order (a clipped triangle may yield several). `fit`: the varying
+// components the shader reads (varyings_read_by), the only ones set-up fits planes for.
 template <int N, class Emit>
 void run_primitive_stage(const ClipVertex<N>* vertices, const std::uint32_t* indices,
                          std::size_t first, std::size_t last, Viewport viewport,
-                         const DrawSettings& settings, DrawStats& stats, Emit&& emit) {
+                         const DrawSettings& settings, VaryingMask fit, DrawStats& stats,
+                         Emit&& emit) {
     const GuardBand band = GuardBand::for_viewport(viewport.width, viewport.height);
     SetupTriangle<N> setup;
     for (std::size_t t = first; t < last; ++t) {
@@ -36,7 +38,8 @@ void run_primitive_stage(const ClipVertex<N>* vertices, const std::uint32_t* ind
         }
         const auto set_up = [&](const ClipVertex<N>& v0, const ClipVertex<N>& v1,
                                 const ClipVertex<N>& v2) {
-            switch (setup_triangle(v0, v1, v2, viewport, settings.cull, settings.mirrored, setup)) {
+            switch (setup_triangle(v0, v1, v2, viewport, settings.cull, settings.mirrored, fit,
+                                   setup)) {
             case SetupOutcome::visible:
                 emit(setup);
                 break;

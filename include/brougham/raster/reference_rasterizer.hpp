@@ -50,7 +50,7 @@ public:
         double ms_raster = 0;
         const auto [first, last] = settings.triangles_of(mesh.triangle_count());
         run_primitive_stage(vertices.data(), mesh.indices.data(), first, last, viewport, settings,
-                            stats, [&](const auto& tri) {
+                            varyings_read_by(shader), stats, [&](const auto& tri) {
                                 StageTimer raster_timer;
                                 rasterize(shader, tri, settings, target, stats);
                                 ms_raster += raster_timer.lap_ms();

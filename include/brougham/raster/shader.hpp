@@ -121,6 +121,10 @@ struct SpanColors {
     std::uint32_t kept = 0;
 };
 
+// A set of varying components: bit k is float k of a Varyings struct (at most 32 floats).
+using VaryingMask = std::uint32_t;
+inline constexpr VaryingMask all_varyings = ~VaryingMask(0);
+
 template <class S>
 concept Shader = requires(const S& s, const VertexAttributes& a,
                           const Fragment<typename S::Varyings>& f) {
@@ -129,10 +133,28 @@ concept Shader = requires(const S& s, const VertexAttributes& a,
     requires std::is_empty_v<typename S::Varyings> || sizeof(typename S::Varyings) %
             sizeof(float) ==
         0;
+    requires varying_count<typename S::Varyings>
+    <= 32;
     { s.vertex(a) } -> std::same_as<ShadedVertex<typename S::Varyings>>;
     requires std::same_as<decltype(s.fragment(f)), glm::vec4> ||
         std::same_as<decltype(s.fragment(f)), std::optional<glm::vec4>>;
 };
+
+// The varying components the shader's fragment reads with its current uniforms. Set-up fits
+// planes only for these and the pixel stage interpolates only these; every other component
+// reaches the shader as 0, and neither it nor its gradient may be read. A shader says so with
+// `VaryingMask varyings_read() const` (the built-in Lambert reads no uv without a texture and
+// no world position without point lights or shadows); one that does not say reads them all.
+// Skipping a plane changes no bit of a component that is read.
+template <Shader S>
+VaryingMask varyings_read_by(const S& shader) {
+    if constexpr (requires {
+                      { shader.varyings_read() } -> std::same_as<VaryingMask>;
+                  })
+        return shader.varyings_read();
+    else
+        return all_varyings;
+}
 
 // The span's lanes one at a time through `fragment` (a discarded lane's bit stays clear): the
 // pixel stage's path for a shader without a span form, and a span form's fallback for the

@@ -96,6 +96,7 @@ private:
             (triangle_count + triangles_per_range - 1) / triangles_per_range;
         std::vector<Range<N>> ranges(std::min(range_count, ranges_per_batch));
         std::vector<std::uint64_t> fragments(std::size_t(grid.tile_count()), 0);
+        const VaryingMask fit = varyings_read_by(shader);
         for (std::size_t batch = 0; batch < range_count; batch += ranges_per_batch) {
             const std::size_t batch_ranges = std::min(ranges_per_batch, range_count - batch);
             tbb::parallel_for(std::size_t(0), batch_ranges, [&](std::size_t r) {
@@ -108,7 +109,7 @@ private:
                 // again. (A clipped triangle may fan into several; that rare case grows.)
                 range.triangles.reserve(last - first);
                 run_primitive_stage(vertices.data(), mesh.indices.data(), first, last, viewport,
-                                    settings, range.stats, [&](const SetupTriangle<N>& tri) {
+                                    settings, fit, range.stats, [&](const SetupTriangle<N>& tri) {
                                         range.triangles.push_back(tri);
                                     });
             });

@@ -10,7 +10,8 @@
 //     (det < 0) flips the sense;
 //  5. order the vertices clockwise on screen (positive area), build the three edge functions
 //     with the top-left rule (raster/edge_function.hpp) and the pixel bounding box;
-//  6. build planes for depth z/w, for 1/w and for each varying/w (raster/plane.hpp).
+//  6. build planes for depth z/w, for 1/w and for each varying/w the shader reads
+//     (raster/plane.hpp, varyings_read_by in raster/shader.hpp); an unread one is the zero plane.
 // Planes are fitted in double to the snapped positions and stored as float.
 
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include "brougham/raster/edge_function.hpp"
 #include "brougham/raster/fixed_point.hpp"
 #include "brougham/raster/plane.hpp"
+#include "brougham/raster/shader.hpp"
 
 namespace brougham::raster {
 
@@ -41,7 +43,8 @@ struct SetupTriangle {
     // Every plane's reference point is (min_x, min_y): one (x − rx, y − ry) serves them all.
     Plane depth;                   // window z in [0, 1]
     Plane inv_w;                   // 1/w
-    std::array<Plane, N> varyings; // varying/w
+    std::array<Plane, N> varyings; // varying/w; zero for a component not in `varyings_fitted`
+    VaryingMask varyings_fitted = all_varyings;
     bool front_facing = true;
 
     // Whether the sample at sub-pixel position (px, py) is inside (fill rule applied).
@@ -65,11 +68,12 @@ inline Plane fit_plane(const std::array<double, 3>& x, const std::array<double, 
 
 } // namespace detail
 
-// Sets up one (already clipped) triangle. `mirrored` is det(world_from_object) < 0.
+// Sets up one (already clipped) triangle. `mirrored` is det(world_from_object) < 0; `fit` are
+// the varying components whose planes are fitted.
 template <int N>
 SetupOutcome setup_triangle(const ClipVertex<N>& c0, const ClipVertex<N>& c1,
                             const ClipVertex<N>& c2, Viewport viewport, FaceCull cull,
-                            bool mirrored, SetupTriangle<N>& out) {
+                            bool mirrored, VaryingMask fit, SetupTriangle<N>& out) {
     const std::array<const ClipVertex<N>*, 3> in{&c0, &c1, &c2};
     const float half_w = 0.5f * float(viewport.width), half_h = 0.5f * float(viewport.height);
 
@@ -136,7 +140,12 @@ SetupOutcome setup_triangle(const ClipVertex<N>& c0, const ClipVertex<N>& c1,
     };
     out.depth = plane_of(z);
     out.inv_w = plane_of(inv_w);
+    out.varyings_fitted = fit;
     for (int k = 0; k < N; ++k) {
+        if (!(fit & (VaryingMask(1) << k))) {
+            out.varyings[k] = {0, 0, 0, rx, ry};
+            continue;
+        }
         std::array<float, 3> over_w;
         for (int i = 0; i < 3; ++i) over_w[i] = in[i]->varyings[k] * inv_w[i];
         out.varyings[k] = plane_of(over_w);

@@ -34,6 +34,11 @@ struct LambertShader {
     raster::ShadedVertex<Varyings> vertex(const raster::VertexAttributes& in) const {
         return shade_surface_vertex(in, clip_from_object, world_from_object, normal_matrix);
     }
+    raster::VaryingMask varyings_read() const {
+        return surface_normal_read | surface_color_read |
+               (maps.samples_uv() ? surface_uv_read : 0) |
+               (lights.reads_world_position() ? surface_world_position_read : 0);
+    }
     std::optional<glm::vec4> fragment(const raster::Fragment<Varyings>& f) const {
         const Varyings& v = f.varyings;
         const std::optional<SurfaceColor> surface =

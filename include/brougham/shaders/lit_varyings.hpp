@@ -23,6 +23,19 @@ struct SurfaceVaryings {
 // Float index of `uv` in SurfaceVaryings, for Fragment::gradient.
 inline constexpr int surface_uv_component = int(offsetof(SurfaceVaryings, uv) / sizeof(float));
 
+// The components `floats` floats long from float index `first`, as a raster::VaryingMask.
+constexpr raster::VaryingMask varying_components(int first, int floats) {
+    return ((raster::VaryingMask(1) << floats) - 1) << first;
+}
+// SurfaceVaryings' members as masks, for the shaders' varyings_read().
+inline constexpr raster::VaryingMask surface_world_position_read =
+    varying_components(int(offsetof(SurfaceVaryings, world_position) / sizeof(float)), 3);
+inline constexpr raster::VaryingMask surface_normal_read =
+    varying_components(int(offsetof(SurfaceVaryings, normal) / sizeof(float)), 3);
+inline constexpr raster::VaryingMask surface_uv_read = varying_components(surface_uv_component, 2);
+inline constexpr raster::VaryingMask surface_color_read =
+    varying_components(int(offsetof(SurfaceVaryings, color) / sizeof(float)), 3);
+
 inline raster::ShadedVertex<SurfaceVaryings>
 shade_surface_vertex(const raster::VertexAttributes& in, const glm::mat4& clip_from_object,
                      const glm::mat4& world_from_object, const glm::mat3& normal_matrix) {

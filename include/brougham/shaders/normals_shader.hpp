@@ -19,6 +19,7 @@ struct NormalsShader {
         glm::vec3 normal; // world space, not unit length
         glm::vec2 uv;
     };
+    static constexpr int normal_component = 0, uv_component = 3; // float indices in Varyings
     glm::mat4 clip_from_object{1.0f};
     glm::mat3 normal_matrix{1.0f};
     SurfaceMaps maps{};
@@ -27,9 +28,13 @@ struct NormalsShader {
         return {clip_from_object * glm::vec4(in.position, 1.0f),
                 {normal_matrix * in.normal, in.uv}};
     }
+    raster::VaryingMask varyings_read() const {
+        return varying_components(normal_component, 3) |
+               (maps.samples_uv() ? varying_components(uv_component, 2) : 0);
+    }
     std::optional<glm::vec4> fragment(const raster::Fragment<Varyings>& f) const {
         if (maps.alpha_tested() &&
-            !shade_surface(maps, glm::vec3(1), glm::vec3(1), f, f.varyings.uv, 3))
+            !shade_surface(maps, glm::vec3(1), glm::vec3(1), f, f.varyings.uv, uv_component))
             return std::nullopt;
         return glm::vec4(0.5f * facing_normal(f.varyings.normal, f.front_facing) + 0.5f, 1.0f);
     }

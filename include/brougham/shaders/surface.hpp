@@ -33,6 +33,7 @@ struct SurfaceMaps {
     std::optional<glm::vec3> ambient_reflectance{}; // Ka; unset: the albedo
 
     bool alpha_tested() const { return dissolve < 1.0f || alpha_texture || color_texture; }
+    bool samples_uv() const { return color_texture || alpha_texture; } // reads uv and its gradient
 };
 
 struct SurfaceColor {
@@ -48,7 +49,7 @@ shade_surface(const SurfaceMaps& maps, const glm::vec3& kd, const glm::vec3& ver
               const raster::Fragment<V>& f, glm::vec2 uv, int uv_component) {
     glm::vec4 texel{1, 1, 1, 1};
     float alpha = maps.dissolve;
-    if (maps.color_texture || maps.alpha_texture) {
+    if (maps.samples_uv()) {
         const glm::vec2 du = f.gradient(uv_component), dv = f.gradient(uv_component + 1);
         const glm::vec2 duv_dx{du.x, dv.x}, duv_dy{du.y, dv.y};
         if (maps.color_texture) {

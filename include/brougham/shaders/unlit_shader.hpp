@@ -17,6 +17,7 @@ struct UnlitShader {
         glm::vec3 color;
         glm::vec2 uv;
     };
+    static constexpr int color_component = 0, uv_component = 3; // float indices in Varyings
     glm::mat4 clip_from_object{1.0f};
     glm::vec3 color{1, 1, 1}; // linear RGB
     SurfaceMaps maps{};
@@ -24,9 +25,13 @@ struct UnlitShader {
     raster::ShadedVertex<Varyings> vertex(const raster::VertexAttributes& in) const {
         return {clip_from_object * glm::vec4(in.position, 1.0f), {in.color, in.uv}};
     }
+    raster::VaryingMask varyings_read() const {
+        return varying_components(color_component, 3) |
+               (maps.samples_uv() ? varying_components(uv_component, 2) : 0);
+    }
     std::optional<glm::vec4> fragment(const raster::Fragment<Varyings>& f) const {
         const std::optional<SurfaceColor> surface =
-            shade_surface(maps, color, f.varyings.color, f, f.varyings.uv, 3);
+            shade_surface(maps, color, f.varyings.color, f, f.varyings.uv, uv_component);
         if (!surface) return std::nullopt;
         return glm::vec4(surface->albedo, 1.0f);
     }
