@@ -16,11 +16,12 @@ double ms_between(std::chrono::steady_clock::time_point a,
 }
 
 FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets,
-                           const RenderSettings& settings, Framebuffer& fb, Image& image,
+                           const SceneRenderer& renderer, Framebuffer& fb, Image& image,
                            raster::DrawStats& stats) {
+    const RenderSettings& settings = renderer.settings();
     stats = raster::DrawStats{};
     const auto start = std::chrono::steady_clock::now();
-    render_scene(scene, assets, settings, fb, stats);
+    renderer.render(scene, assets, fb, stats);
     const auto drawn = std::chrono::steady_clock::now();
     // The resolve runs on the rasterizer's threads, into the Image of the previous frame.
     const int threads = settings.rasterizer == RasterizerKind::reference ? 1 : settings.threads;
@@ -47,13 +48,16 @@ FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets,
 FrameBenchmarkResult run_frame_benchmark(const Scene& scene, const SceneAssets& assets,
                                          const RenderSettings& settings, int repeat) {
     FrameBenchmarkResult result;
+    // The framebuffer, the image and the renderer's working memory are kept across frames, as a
+    // renderer writing a sequence would keep them.
+    const SceneRenderer renderer(settings);
     Framebuffer fb = make_framebuffer(scene);
-    Image image; // kept across frames, as a renderer writing a sequence would
-    time_one_frame(scene, assets, settings, fb, image, result.last_stats); // warm-up
+    Image image;
+    time_one_frame(scene, assets, renderer, fb, image, result.last_stats); // warm-up
     result.frames.reserve(std::size_t(std::max(1, repeat)));
     for (int i = 0; i < std::max(1, repeat); ++i)
         result.frames.push_back(
-            time_one_frame(scene, assets, settings, fb, image, result.last_stats));
+            time_one_frame(scene, assets, renderer, fb, image, result.last_stats));
     return result;
 }
 

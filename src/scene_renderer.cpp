@@ -197,15 +197,28 @@ Framebuffer make_framebuffer(const Scene& scene) {
     return Framebuffer(scene.image.width, scene.image.height, scene.image.samples);
 }
 
+SceneRenderer::SceneRenderer(const RenderSettings& settings)
+    : settings_(settings) {
+    if (settings.rasterizer == RasterizerKind::tiled)
+        tiled_ = std::make_unique<raster::TiledRasterizer>(settings.threads);
+}
+
+SceneRenderer::~SceneRenderer() = default;
+SceneRenderer::SceneRenderer(SceneRenderer&&) noexcept = default;
+SceneRenderer& SceneRenderer::operator=(SceneRenderer&&) noexcept = default;
+
+void SceneRenderer::render(const Scene& scene, const SceneAssets& assets, Framebuffer& fb,
+                           raster::DrawStats& stats) const {
+    fb.clear(glm::vec4(scene.image.background, 1.0f), settings_.threads);
+    if (tiled_)
+        draw_objects(*tiled_, scene, assets, settings_, fb, stats);
+    else
+        draw_objects(raster::ReferenceRasterizer{}, scene, assets, settings_, fb, stats);
+}
+
 void render_scene(const Scene& scene, const SceneAssets& assets, const RenderSettings& settings,
                   Framebuffer& fb, raster::DrawStats& stats) {
-    fb.clear(glm::vec4(scene.image.background, 1.0f), settings.threads);
-    if (settings.rasterizer == RasterizerKind::reference) {
-        draw_objects(raster::ReferenceRasterizer{}, scene, assets, settings, fb, stats);
-    } else {
-        const raster::TiledRasterizer tiled(settings.threads);
-        draw_objects(tiled, scene, assets, settings, fb, stats);
-    }
+    SceneRenderer(settings).render(scene, assets, fb, stats);
 }
 
 } // namespace brougham

@@ -2,6 +2,8 @@
 // Draws a loaded scene into a framebuffer: for each object, its matrices and its shader, then
 // one draw on the chosen rasterizer.
 
+#include <memory>
+
 #include "brougham/framebuffer.hpp"
 #include "brougham/raster/draw_stats.hpp"
 #include "brougham/raster/triangle_setup.hpp"
@@ -39,7 +41,33 @@ int rasterizer_thread_count(int requested);
 // to scene.image).
 Framebuffer make_framebuffer(const Scene& scene);
 
-// Clears `fb` to the scene's background and draws every object. Stats accumulate into `stats`.
+namespace raster {
+class TiledRasterizer;
+}
+
+// Draws scenes with one set of settings, frame after frame. It keeps the tiled rasterizer — its
+// threads and its working memory — between frames, so a sequence or a benchmark does not pay
+// for them again each frame. One frame at a time.
+class SceneRenderer {
+public:
+    explicit SceneRenderer(const RenderSettings& settings);
+    ~SceneRenderer();
+    SceneRenderer(SceneRenderer&&) noexcept;
+    SceneRenderer& operator=(SceneRenderer&&) noexcept;
+
+    const RenderSettings& settings() const { return settings_; }
+
+    // Clears `fb` to the scene's background and draws every object. Stats accumulate into
+    // `stats`.
+    void render(const Scene& scene, const SceneAssets& assets, Framebuffer& fb,
+                raster::DrawStats& stats) const;
+
+private:
+    RenderSettings settings_;
+    std::unique_ptr<raster::TiledRasterizer> tiled_; // null for the reference rasterizer
+};
+
+// One frame with a renderer of its own: SceneRenderer(settings).render(…).
 void render_scene(const Scene& scene, const SceneAssets& assets, const RenderSettings& settings,
                   Framebuffer& fb, raster::DrawStats& stats);
 

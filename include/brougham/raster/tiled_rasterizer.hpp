@@ -14,12 +14,17 @@
 //   pixel stage      the reference's own shade_pixel                       (pixel_stage.hpp)
 // Large draws go through these stages in batches of ranges_per_batch ranges (in order), so the
 // set-up triangles held at once stay bounded (~350 B each) whatever the mesh size.
+// The rasterizer keeps that working memory (clip vertices, set-up triangles, bins) between its
+// draws, so a frame does not fault tens of MB of fresh pages in again (on a VM a page fault costs
+// microseconds: this was most of the vertex and set-up time). One draw at a time per rasterizer.
 // The same set-up triangles reach each pixel in the same order with the same coverage masks as
 // in the reference rasterizer, and the pixel stage is shared code: hence the same bits.
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -70,12 +75,32 @@ private:
         DrawStats stats;
     };
 
+    // A draw's working memory, kept for the next draw with the same varying count.
+    struct AnyDrawMemory {
+        virtual ~AnyDrawMemory() = default;
+    };
+    template <int N>
+    struct DrawMemory final : AnyDrawMemory {
+        std::vector<ClipVertex<N>> vertices;
+        std::vector<Range<N>> ranges;
+        std::vector<std::uint64_t> tile_fragments;
+    };
+
+    template <int N>
+    DrawMemory<N>& memory_for() const {
+        std::unique_ptr<AnyDrawMemory>& slot = memory_[N];
+        if (!slot) slot = std::make_unique<DrawMemory<N>>();
+        return static_cast<DrawMemory<N>&>(*slot);
+    }
+
     template <Shader S, int N>
     void draw_in_arena(const Mesh& mesh, const S& shader, const DrawSettings& settings,
                        Framebuffer& fb, DrawStats& stats) const {
         StageTimer timer;
+        DrawMemory<N>& memory = memory_for<N>();
         const std::size_t vertex_count = mesh.vertex_count();
-        std::vector<ClipVertex<N>> vertices(vertex_count);
+        std::vector<ClipVertex<N>>& vertices = memory.vertices; // every slot is written below
+        vertices.resize(vertex_count);
         tbb::parallel_for(
             std::size_t(0), (vertex_count + vertices_per_chunk - 1) / vertices_per_chunk,
             [&](std::size_t chunk) {
@@ -94,8 +119,10 @@ private:
         const std::size_t triangle_count = draw_last - draw_first;
         const std::size_t range_count =
             (triangle_count + triangles_per_range - 1) / triangles_per_range;
-        std::vector<Range<N>> ranges(std::min(range_count, ranges_per_batch));
-        std::vector<std::uint64_t> fragments(std::size_t(grid.tile_count()), 0);
+        std::vector<Range<N>>& ranges = memory.ranges; // each range is cleared before use
+        ranges.resize(std::max(ranges.size(), std::min(range_count, ranges_per_batch)));
+        std::vector<std::uint64_t>& fragments = memory.tile_fragments;
+        fragments.assign(std::size_t(grid.tile_count()), 0);
         const VaryingMask fit = varyings_read_by(shader);
         for (std::size_t batch = 0; batch < range_count; batch += ranges_per_batch) {
             const std::size_t batch_ranges = std::min(ranges_per_batch, range_count - batch);
@@ -266,6 +293,7 @@ private:
     }
 
     mutable tbb::task_arena arena_;
+    mutable std::array<std::unique_ptr<AnyDrawMemory>, 33> memory_; // by varying count (≤ 32)
 };
 
 } // namespace brougham::raster
