@@ -31,9 +31,11 @@ inline float sample_y(int y, const FixedPoint2& offset) {
     return float(y) + float(offset.y) / float(subpixel_scale);
 }
 
-// Depth of a plane at a sample, clamped to the depth range.
-inline float depth_at(const Plane& depth, float x, float y) {
-    return std::min(std::max(depth.at(x, y), 0.0f), 1.0f);
+// The triangle's depth at window point (x, y), clamped to the depth range.
+template <int N>
+float depth_at(const SetupTriangle<N>& tri, float x, float y) {
+    const float depth = tri.depth.at_offset(x - tri.reference_x(), y - tri.reference_y());
+    return std::min(std::max(depth, 0.0f), 1.0f);
 }
 
 // The varyings at the shading point, perspective-correct: (a/w plane) / (1/w plane). The
@@ -45,7 +47,7 @@ Fragment<V> interpolate_fragment(const SetupTriangle<N>& tri, float x, float y) 
     Fragment<V> f;
     f.position = {x, y};
     f.front_facing = tri.front_facing;
-    const float dx = x - tri.inv_w.rx, dy = y - tri.inv_w.ry;
+    const float dx = x - tri.reference_x(), dy = y - tri.reference_y();
     f.inv_w_ = tri.inv_w.at_offset(dx, dy);
     f.inv_w_plane_ = &tri.inv_w;
     f.varying_planes_ = tri.varyings.data();
@@ -77,7 +79,7 @@ void shade_pixel(const S& shader, const SetupTriangle<N>& tri, int x, int y, std
     // sample_x(x, {128, 128}) is float(x) + 0.5f exactly — so test and shade there directly.
     if (target.samples == 1) {
         const float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
-        const float depth = depth_at(tri.depth, cx, cy);
+        const float depth = depth_at(tri, cx, cy);
         if (!(depth < target.depths[pixel])) return;
         std::optional<glm::vec4> color = shade_at(shader, tri, cx, cy);
         if (!color) return; // discarded: no depth, no colour
@@ -94,7 +96,7 @@ void shade_pixel(const S& shader, const SetupTriangle<N>& tri, int x, int y, std
     std::uint32_t passed = 0;
     for (int s = 0; s < target.samples; ++s) {
         if (!(covered & (1u << s))) continue;
-        depth[s] = depth_at(tri.depth, sample_x(x, pattern[s]), sample_y(y, pattern[s]));
+        depth[s] = depth_at(tri, sample_x(x, pattern[s]), sample_y(y, pattern[s]));
         if (depth[s] < target.depths[first_sample + s]) passed |= 1u << s;
     }
     if (!passed) return;
@@ -132,7 +134,7 @@ void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
     const float cy = float(y) + 0.5f;
     float cx[W], depth[W];
     for (int i = 0; i < W; ++i) cx[i] = float(x0 + i) + 0.5f;
-    for (int i = 0; i < W; ++i) depth[i] = depth_at(tri.depth, cx[i], cy);
+    for (int i = 0; i < W; ++i) depth[i] = depth_at(tri, cx[i], cy);
     bool nearer[W];
     for (int i = 0; i < W; ++i) nearer[i] = depth[i] < target.depths[first + std::size_t(i)];
     std::uint32_t passed = 0;
@@ -143,10 +145,10 @@ void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
     // The varyings of all lanes, as interpolate_fragment computes them for one.
     using V = typename S::Varyings;
     FragmentSpan<V> span;
-    const float dy = cy - tri.inv_w.ry;
+    const float dy = cy - tri.reference_y();
     float dx[W];
     for (int i = 0; i < W; ++i) span.x[i] = cx[i];
-    for (int i = 0; i < W; ++i) dx[i] = cx[i] - tri.inv_w.rx;
+    for (int i = 0; i < W; ++i) dx[i] = cx[i] - tri.reference_x();
     for (int i = 0; i < W; ++i) span.inv_w[i] = tri.inv_w.at_offset(dx[i], dy);
     for (int k = 0; k < N; ++k)
         for (int i = 0; i < W; ++i)

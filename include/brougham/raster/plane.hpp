@@ -2,7 +2,8 @@
 // A quantity that is linear in screen space: f(x, y) = c + a·(x − rx) + b·(y − ry).
 //
 // Depth (z/w), 1/w and each varying/w are such planes. (rx, ry) is the integer corner of the
-// triangle's pixel bounding box, so x − rx is small and exact and c stays well conditioned even
+// triangle's pixel bounding box, shared by all its planes and kept once, in the set-up triangle
+// (SetupTriangle::reference_x/y), so x − rx is small and exact and c stays well conditioned even
 // for triangles far from the origin. Every rasterizer evaluates a plane at the sample itself,
 // with exactly this expression and operation order — never by incremental stepping and never
 // with FMA (-ffp-contract=off) — so two rasterizers, or two SIMD lanes, get the same bits.
@@ -11,13 +12,9 @@ namespace brougham::raster {
 
 struct Plane {
     float a = 0, b = 0, c = 0; // df/dx, df/dy (per pixel), f at the reference point
-    float rx = 0, ry = 0;      // reference point (integers)
 
-    float at(float x, float y) const { return at_offset(x - rx, y - ry); }
-
-    // The same expression with dx = x − rx and dy = y − ry already formed. The planes of one
-    // set-up triangle share their reference point, so the pixel stage forms the offsets once
-    // per sample for all of them: the same operations on the same values, so the same bits.
+    // f at (x, y), given dx = x − rx and dy = y − ry. The planes of one set-up triangle share
+    // their reference point, so the pixel stage forms the offsets once per sample for all.
     float at_offset(float dx, float dy) const { return (a * dx + b * dy) + c; }
 };
 

@@ -41,6 +41,8 @@ struct SetupTriangle {
     std::array<EdgeFunction, 3> edges;                // edges[i] is opposite vertices[i]
     int min_x = 0, min_y = 0, max_x = -1, max_y = -1; // inclusive pixel box, inside the viewport
     // Every plane's reference point is (min_x, min_y): one (x − rx, y − ry) serves them all.
+    float reference_x() const { return float(min_x); }
+    float reference_y() const { return float(min_y); }
     Plane depth;                   // window z in [0, 1]
     Plane inv_w;                   // 1/w
     std::array<Plane, N> varyings; // varying/w; zero for a component not in `varyings_fitted`
@@ -63,7 +65,7 @@ inline Plane fit_plane(const std::array<double, 3>& x, const std::array<double, 
     const double a = ((f1 - f0) * (y[2] - y[0]) - (f2 - f0) * (y[1] - y[0])) * inv_area;
     const double b = ((f2 - f0) * (x[1] - x[0]) - (f1 - f0) * (x[2] - x[0])) * inv_area;
     const double c = f0 + a * (double(rx) - x[0]) + b * (double(ry) - y[0]);
-    return {float(a), float(b), float(c), rx, ry};
+    return {float(a), float(b), float(c)};
 }
 
 } // namespace detail
@@ -134,7 +136,7 @@ SetupOutcome setup_triangle(const ClipVertex<N>& c0, const ClipVertex<N>& c1,
         py[i] = double(out.vertices[i].y) / double(subpixel_scale);
     }
     const double inv_area = double(subpixel_scale * subpixel_scale) / double(area2);
-    const float rx = float(out.min_x), ry = float(out.min_y);
+    const float rx = out.reference_x(), ry = out.reference_y();
     const auto plane_of = [&](const std::array<float, 3>& f) {
         return detail::fit_plane(px, py, inv_area, f[order[0]], f[order[1]], f[order[2]], rx, ry);
     };
@@ -143,7 +145,7 @@ SetupOutcome setup_triangle(const ClipVertex<N>& c0, const ClipVertex<N>& c1,
     out.varyings_fitted = fit;
     for (int k = 0; k < N; ++k) {
         if (!(fit & (VaryingMask(1) << k))) {
-            out.varyings[k] = {0, 0, 0, rx, ry};
+            out.varyings[k] = Plane{};
             continue;
         }
         std::array<float, 3> over_w;
