@@ -150,7 +150,8 @@ void render_view(View view, const Scene& scene, const SceneAssets& assets,
 }
 
 WriteSummary write_view(View view, const Scene& scene, const SceneAssets& assets,
-                        const Framebuffer& fb, Image image, const std::filesystem::path& output) {
+                        const Framebuffer& fb, const Image& image,
+                        const std::filesystem::path& output) {
     const int w = fb.width(), h = fb.height();
     switch (view) {
     case View::shaded:
@@ -167,9 +168,11 @@ WriteSummary write_view(View view, const Scene& scene, const SceneAssets& assets
     case View::barycentric:
         if (is_png(output)) return write_png_rgb8(image.color, w, h, output, PixelEncoding::raw);
         return write_image(image, output);
-    case View::wireframe:
-        draw_wireframe(scene_edges(scene, assets, w, h), wire_color, image);
-        return write_image(image, output);
+    case View::wireframe: {
+        Image wired = image; // the edges go over a copy: `image` is the caller's, reused
+        draw_wireframe(scene_edges(scene, assets, w, h), wire_color, wired);
+        return write_image(wired, output);
+    }
     case View::tiles:
         return write_raw(tiles_view(tile_triangle_counts(scene, assets, w, h), w, h), image,
                          output);

@@ -109,6 +109,7 @@ ViewImage tiles_view(const std::vector<std::uint32_t>& counts, int width, int he
 // `output`: PNG for the raw views, the image's own format for shaded, normals, uv,
 // barycentric and wireframe.
 WriteSummary write_view(View view, const Scene& scene, const SceneAssets& assets,
-                        const Framebuffer& fb, Image image, const std::filesystem::path& output);
+                        const Framebuffer& fb, const Image& image,
+                        const std::filesystem::path& output);
 
 } // namespace brougham
