@@ -133,11 +133,11 @@ WriteSummary write_raw(const ViewImage& view, Image image, const std::filesystem
 } // namespace
 
 void render_view(View view, const Scene& scene, const SceneAssets& assets,
-                 const RenderSettings& settings, Framebuffer& fb, raster::DrawStats& stats) {
+                 const SceneRenderer& renderer, Framebuffer& fb, raster::DrawStats& stats) {
+    const RenderSettings& settings = renderer.settings();
     if (view != View::uv && view != View::barycentric) {
-        RenderSettings own = settings;
-        if (view == View::normals) own.shading = ShadingOverride::normals;
-        render_scene(scene, assets, own, fb, stats);
+        renderer.render(scene, assets, fb, stats,
+                        view == View::normals ? ShadingOverride::normals : settings.shading);
         return;
     }
     fb.clear(glm::vec4(scene.image.background, 1.0f));
@@ -147,6 +147,11 @@ void render_view(View view, const Scene& scene, const SceneAssets& assets,
         const raster::TiledRasterizer tiled(settings.threads);
         draw_with_view_shader(tiled, view, scene, assets, fb, stats);
     }
+}
+
+void render_view(View view, const Scene& scene, const SceneAssets& assets,
+                 const RenderSettings& settings, Framebuffer& fb, raster::DrawStats& stats) {
+    render_view(view, scene, assets, SceneRenderer(settings), fb, stats);
 }
 
 WriteSummary write_view(View view, const Scene& scene, const SceneAssets& assets,

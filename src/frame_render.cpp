@@ -6,11 +6,17 @@
 namespace brougham {
 
 Scene draw_frame(View view, const Scene& scene, const SceneAssets& assets,
-                 const RenderSettings& settings, int frame, Framebuffer& fb,
+                 const SceneRenderer& renderer, int frame, Framebuffer& fb,
                  raster::DrawStats& stats) {
     Scene posed = scene_at_frame(scene, frame);
-    render_view(view, posed, assets, settings, fb, stats);
+    render_view(view, posed, assets, renderer, fb, stats);
     return posed;
+}
+
+Scene draw_frame(View view, const Scene& scene, const SceneAssets& assets,
+                 const RenderSettings& settings, int frame, Framebuffer& fb,
+                 raster::DrawStats& stats) {
+    return draw_frame(view, scene, assets, SceneRenderer(settings), frame, fb, stats);
 }
 
 void resolve_frame(const Framebuffer& fb, const Scene& posed, Image& image, int threads) {

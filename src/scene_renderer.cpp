@@ -208,12 +208,14 @@ SceneRenderer::SceneRenderer(SceneRenderer&&) noexcept = default;
 SceneRenderer& SceneRenderer::operator=(SceneRenderer&&) noexcept = default;
 
 void SceneRenderer::render(const Scene& scene, const SceneAssets& assets, Framebuffer& fb,
-                           raster::DrawStats& stats) const {
-    fb.clear(glm::vec4(scene.image.background, 1.0f), settings_.threads);
+                           raster::DrawStats& stats, ShadingOverride shading) const {
+    RenderSettings settings = settings_;
+    settings.shading = shading;
+    fb.clear(glm::vec4(scene.image.background, 1.0f), settings.threads);
     if (tiled_)
-        draw_objects(*tiled_, scene, assets, settings_, fb, stats);
+        draw_objects(*tiled_, scene, assets, settings, fb, stats);
     else
-        draw_objects(raster::ReferenceRasterizer{}, scene, assets, settings_, fb, stats);
+        draw_objects(raster::ReferenceRasterizer{}, scene, assets, settings, fb, stats);
 }
 
 void render_scene(const Scene& scene, const SceneAssets& assets, const RenderSettings& settings,

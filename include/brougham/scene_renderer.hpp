@@ -57,10 +57,14 @@ public:
 
     const RenderSettings& settings() const { return settings_; }
 
-    // Clears `fb` to the scene's background and draws every object. Stats accumulate into
-    // `stats`.
+    // Clears `fb` to the scene's background and draws every object, shaded as `shading` says
+    // (by default as the settings say). Stats accumulate into `stats`.
     void render(const Scene& scene, const SceneAssets& assets, Framebuffer& fb,
-                raster::DrawStats& stats) const;
+                raster::DrawStats& stats) const {
+        render(scene, assets, fb, stats, settings_.shading);
+    }
+    void render(const Scene& scene, const SceneAssets& assets, Framebuffer& fb,
+                raster::DrawStats& stats, ShadingOverride shading) const;
 
 private:
     RenderSettings settings_;

@@ -191,6 +191,7 @@ int run_render(const RenderOptions& options) {
     RenderSettings settings;
     settings.rasterizer = options.rasterizer;
     settings.threads = options.threads;
+    const SceneRenderer renderer(settings); // its threads and working memory serve every frame
     Framebuffer fb = make_framebuffer(scene);
     raster::DrawStats stats;
     Image image; // reused by every frame
@@ -211,7 +212,7 @@ int run_render(const RenderOptions& options) {
             continue;
         }
         auto phase = std::chrono::steady_clock::now();
-        const Scene posed = draw_frame(options.view, scene, assets, settings, frame, fb, stats);
+        const Scene posed = draw_frame(options.view, scene, assets, renderer, frame, fb, stats);
         ms["draw"] += ms_since(phase);
 
         phase = std::chrono::steady_clock::now();
