@@ -40,8 +40,8 @@ float depth_at(const SetupTriangle<N>& tri, float x, float y) {
 
 // The varyings at the shading point, perspective-correct: (a/w plane) / (1/w plane). The
 // offsets from the planes' shared reference point are formed once (Plane::at_offset). A
-// component set-up did not fit (SetupTriangle::varyings_fitted) has the zero plane and comes
-// out 0; it is still evaluated, since a branch per component costs more than the division.
+// component the shader does not read has the zero plane and comes out 0; it is still
+// evaluated, since a branch per component costs more than the division.
 template <class V, int N>
 Fragment<V> interpolate_fragment(const SetupTriangle<N>& tri, float x, float y) {
     Fragment<V> f;

@@ -141,8 +141,8 @@ concept Shader = requires(const S& s, const VertexAttributes& a,
 };
 
 // The varying components the shader's fragment reads with its current uniforms. Set-up fits
-// planes only for these and the pixel stage interpolates only these; every other component
-// reaches the shader as 0, and neither it nor its gradient may be read. A shader says so with
+// planes only for these; every other component gets the zero plane, so it reaches the shader as
+// 0 (for 1/w > 0), and neither it nor its gradient may be read. A shader says so with
 // `VaryingMask varyings_read() const` (the built-in Lambert reads no uv without a texture and
 // no world position without point lights or shadows); one that does not say reads them all.
 // Skipping a plane changes no bit of a component that is read.

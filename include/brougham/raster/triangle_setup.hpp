@@ -45,8 +45,7 @@ struct SetupTriangle {
     float reference_y() const { return float(min_y); }
     Plane depth;                   // window z in [0, 1]
     Plane inv_w;                   // 1/w
-    std::array<Plane, N> varyings; // varying/w; zero for a component not in `varyings_fitted`
-    VaryingMask varyings_fitted = all_varyings;
+    std::array<Plane, N> varyings; // varying/w; the zero plane for one the shader does not read
     bool front_facing = true;
 
     // Whether the sample at sub-pixel position (px, py) is inside (fill rule applied).
@@ -142,7 +141,6 @@ SetupOutcome setup_triangle(const ClipVertex<N>& c0, const ClipVertex<N>& c1,
     };
     out.depth = plane_of(z);
     out.inv_w = plane_of(inv_w);
-    out.varyings_fitted = fit;
     for (int k = 0; k < N; ++k) {
         if (!(fit & (VaryingMask(1) << k))) {
             out.varyings[k] = Plane{};
