@@ -134,19 +134,17 @@ WriteSummary write_raw(const ViewImage& view, Image image, const std::filesystem
 
 void render_view(View view, const Scene& scene, const SceneAssets& assets,
                  const SceneRenderer& renderer, Framebuffer& fb, raster::DrawStats& stats) {
-    const RenderSettings& settings = renderer.settings();
     if (view != View::uv && view != View::barycentric) {
         renderer.render(scene, assets, fb, stats,
-                        view == View::normals ? ShadingOverride::normals : settings.shading);
+                        view == View::normals ? ShadingOverride::normals
+                                              : renderer.settings().shading);
         return;
     }
     fb.clear(glm::vec4(scene.image.background, 1.0f));
-    if (settings.rasterizer == RasterizerKind::reference) {
+    if (const raster::TiledRasterizer* tiled = renderer.tiled_rasterizer())
+        draw_with_view_shader(*tiled, view, scene, assets, fb, stats);
+    else
         draw_with_view_shader(raster::ReferenceRasterizer{}, view, scene, assets, fb, stats);
-    } else {
-        const raster::TiledRasterizer tiled(settings.threads);
-        draw_with_view_shader(tiled, view, scene, assets, fb, stats);
-    }
 }
 
 void render_view(View view, const Scene& scene, const SceneAssets& assets,

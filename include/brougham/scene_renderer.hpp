@@ -56,6 +56,9 @@ public:
     SceneRenderer& operator=(SceneRenderer&&) noexcept;
 
     const RenderSettings& settings() const { return settings_; }
+    // The tiled rasterizer it keeps, for draws with other shaders (the uv and barycentric
+    // views); null when the settings ask for the reference rasterizer.
+    const raster::TiledRasterizer* tiled_rasterizer() const { return tiled_.get(); }
 
     // Clears `fb` to the scene's background and draws every object, shaded as `shading` says
     // (by default as the settings say). Stats accumulate into `stats`.
