@@ -4,7 +4,7 @@ find_package(tinyobjloader REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
-find_package(ZLIB REQUIRED) # PNG deflate (src/png_encoder.cpp)
+find_package(ZLIB REQUIRED) # PNG deflate (src/image/png_encoder.cpp)
 find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIOConfig.cmake names /usr/include/opencv4 and fails without OpenCV's
 # headers, so OpenImageIO (and stb, which has no CMake config) come through pkg-config.

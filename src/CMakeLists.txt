@@ -1,9 +1,21 @@
-# brougham_core: everything but the command line. One .cpp per public header.
-file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER core_sources EXCLUDE REGEX "/cli/")
-list(FILTER core_sources EXCLUDE REGEX "/vendored/")
-list(FILTER core_sources EXCLUDE REGEX "/oiio_plugin/")
-configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/brougham/version.hpp @ONLY)
+# brougham_core: every part but the command line, from the ground up (docs/design.md). Each part
+# is a folder; its sources are every .cpp in it.
+set(brougham_parts core math image assets scene raster shading render views frames golden)
+set(core_sources "")
+foreach(part ${brougham_parts})
+  file(GLOB part_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*.cpp)
+  list(APPEND core_sources ${part_sources})
+endforeach()
+
+# Per-file settings name their file; a file that moves must fail the configure, not silently
+# lose its setting (set_source_files_properties accepts a path that does not exist).
+function(brougham_expect_source file)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+    message(FATAL_ERROR "src/CMakeLists.txt sets properties on ${file}, which does not exist")
+  endif()
+endfunction()
+
+configure_file(core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/brougham/core/version.hpp @ONLY)
 
 add_library(brougham_core STATIC ${core_sources})
 add_library(brougham::brougham_core ALIAS brougham_core)
@@ -23,12 +35,13 @@ target_link_libraries(brougham_core
   PUBLIC glm::glm TBB::tbb
   PRIVATE $<BUILD_INTERFACE:brougham_warnings> PkgConfig::STB ZLIB::ZLIB ${CMAKE_DL_LIBS})
 
-# The OpenImageIO plugin (src/oiio_plugin/oiio_plugin.hpp): a module loaded on first use, so
+# The OpenImageIO plugin (src/image/oiio_plugin.hpp): a module loaded on first use, so
 # a process that never touches EXR, textures or compare never loads OpenImageIO's ~260
 # libraries. It carries its own copies of the few brougham helpers it calls, all hidden.
 set(oiio_plugin_dir ${PROJECT_BINARY_DIR}/lib/brougham)
 file(GLOB oiio_plugin_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/oiio_plugin/*.cpp)
-add_library(brougham_oiio MODULE ${oiio_plugin_sources} diagnostics.cpp atomic_file.cpp srgb.cpp)
+add_library(brougham_oiio MODULE ${oiio_plugin_sources}
+            core/diagnostics.cpp core/atomic_file.cpp image/srgb.cpp)
 target_include_directories(brougham_oiio PRIVATE
   ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(brougham_oiio PRIVATE cxx_std_20)
@@ -37,19 +50,21 @@ set_target_properties(brougham_oiio PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${oiio_plugin_dir}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 add_dependencies(brougham_core brougham_oiio)
-# Where the loader looks (src/oiio_plugin_loader.cpp): beside an installed executable, in this
+# Where the loader looks (src/image/oiio_plugin_loader.cpp): beside an installed executable, in this
 # build tree, in the configured install prefix.
-set_source_files_properties(oiio_plugin_loader.cpp PROPERTIES COMPILE_DEFINITIONS
+brougham_expect_source(image/oiio_plugin_loader.cpp)
+set_source_files_properties(image/oiio_plugin_loader.cpp PROPERTIES COMPILE_DEFINITIONS
   "BROUGHAM_OIIO_PLUGIN_LIBDIR=\"${CMAKE_INSTALL_LIBDIR}/brougham\";BROUGHAM_OIIO_PLUGIN_BUILD_DIR=\"${oiio_plugin_dir}\";BROUGHAM_OIIO_PLUGIN_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/brougham\"")
 # BROUGHAM_VENDORED_PARSERS (the asan and fuzz presets, docs/robustness.md): compile
 # tinyobjloader and toml++ from their headers into brougham_core instead of linking Debian's
 # uninstrumented shared libraries, so sanitizers and fuzzer coverage reach inside them.
 # stb_image_write's implementation is third-party code compiled here: not held to our warnings.
-set_source_files_properties(png_encoder.cpp PROPERTIES COMPILE_OPTIONS -w)
+brougham_expect_source(image/png_encoder.cpp)
+set_source_files_properties(image/png_encoder.cpp PROPERTIES COMPILE_OPTIONS -w)
 option(BROUGHAM_VENDORED_PARSERS "Compile tinyobjloader and toml++ from their headers" OFF)
 if(BROUGHAM_VENDORED_PARSERS)
-  target_sources(brougham_core PRIVATE vendored/tinyobjloader_implementation.cpp)
-  target_compile_definitions(brougham_core PRIVATE TOML_HEADER_ONLY=1)
+  # assets/tinyobjloader_implementation.cpp holds the implementation under this definition.
+  target_compile_definitions(brougham_core PRIVATE BROUGHAM_VENDORED_PARSERS=1 TOML_HEADER_ONLY=1)
   get_target_property(vendored_includes tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
   target_include_directories(brougham_core SYSTEM PRIVATE ${vendored_includes})
 else()
@@ -57,8 +72,8 @@ else()
                                               tomlplusplus::tomlplusplus)
 endif()
 
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/brougham/version.hpp
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/brougham)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/brougham/core/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/brougham/core)
 
 # The thin executable: argument parsing and messages only.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -1,12 +1,12 @@
 // Animation: keyframes (slerp/lerp), spin (the tutorial's incremental total = local * total),
 // and frame selection for --frames / --shard / -o patterns.
 
-#include "brougham/animation.hpp"
+#include "brougham/scene/animation.hpp"
 
 #include <gtest/gtest.h>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/frame_sequence.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/frames/frame_sequence.hpp"
 
 using namespace brougham;
 

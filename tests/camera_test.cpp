@@ -1,7 +1,7 @@
 // The camera: view matrices (look-at and orientation), projections, and a known point landing
 // where the analytic answer says through clip_from_world * world_from_object.
 
-#include "brougham/camera.hpp"
+#include "brougham/math/camera.hpp"
 
 #include <limits>
 #include <numbers>
@@ -11,7 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "brougham/transform.hpp"
+#include "brougham/math/transform.hpp"
 #include "support/quaternion_oracle.hpp"
 
 namespace brougham {

@@ -10,7 +10,7 @@
 
 #include "support/cli_process.hpp"
 
-#include "brougham/image_io.hpp"
+#include "brougham/image/image_io.hpp"
 
 using namespace brougham;
 namespace fs = std::filesystem;

@@ -10,9 +10,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "brougham/debug_views.hpp"
-#include "brougham/raster/tile_grid.hpp"
-#include "brougham/resolve.hpp"
+#include "brougham/raster/detail/tile_grid.hpp"
+#include "brougham/raster/resolve.hpp"
+#include "brougham/views/view.hpp"
 
 namespace brougham {
 namespace {

@@ -1,7 +1,7 @@
 // Euler angles (extrinsic, in the order named) to quaternions, checked against GLM's Euler
 // matrices, whose letters read the other way (intrinsic): our XYZ is glm::eulerAngleZYX.
 
-#include "brougham/euler.hpp"
+#include "brougham/math/euler.hpp"
 
 #include <initializer_list>
 #include <limits>

@@ -3,7 +3,7 @@
 // spin that accumulates frame by frame), compared with <stem>.<frame>.png (and .exr); a wrong
 // golden for one frame fails naming that frame; bad frame lists are located parse errors; the
 // orphan listing knows which frame goldens a scene uses.
-#include "brougham/golden_check.hpp"
+#include "brougham/golden/golden_check.hpp"
 
 #include <sstream>
 #include <string>

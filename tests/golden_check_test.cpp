@@ -2,7 +2,7 @@
 // leaves what a reviewer needs; --update is refused under CI and otherwise touches only failing
 // and new goldens; orphans are listed; renders do not depend on the thread count; bad folders
 // give one line and the documented exit code.
-#include "brougham/golden_check.hpp"
+#include "brougham/golden/golden_check.hpp"
 
 #include <cstdlib>
 #include <fstream>
@@ -16,8 +16,8 @@
 
 #include "support/cli_process.hpp"
 
-#include "brougham/check_report.hpp"
-#include "brougham/image_io.hpp"
+#include "brougham/golden/check_report.hpp"
+#include "brougham/image/image_io.hpp"
 
 using namespace brougham;
 namespace fs = std::filesystem;

@@ -1,5 +1,5 @@
 // The decision table of `compare`, row by row, on float image pairs written with OIIO.
-#include "brougham/image_compare.hpp"
+#include "brougham/golden/image_compare.hpp"
 
 #include <fstream>
 #include <limits>
@@ -11,8 +11,8 @@
 
 #include "support/cli_process.hpp"
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/image_io.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/image/image_io.hpp"
 
 using namespace brougham;
 namespace fs = std::filesystem;

@@ -1,5 +1,5 @@
 // Image files: PNG bytes, the EXR layout and attributes, other formats, and atomic writes.
-#include "brougham/image_io.hpp"
+#include "brougham/image/image_io.hpp"
 
 #include <bit>
 #include <cstring>
@@ -17,9 +17,9 @@
 
 #include "support/cli_process.hpp"
 
-#include "brougham/atomic_file.hpp"
-#include "brougham/diagnostics.hpp"
-#include "brougham/version.hpp"
+#include "brougham/core/atomic_file.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/core/version.hpp"
 
 using namespace brougham;
 namespace fs = std::filesystem;

@@ -8,15 +8,15 @@
 
 #include <gtest/gtest.h>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/framebuffer.hpp"
-#include "brougham/image_io.hpp"
-#include "brougham/material.hpp"
-#include "brougham/mesh_cache.hpp"
-#include "brougham/scene.hpp"
-#include "brougham/scene_assets.hpp"
-#include "brougham/scene_renderer.hpp"
-#include "brougham/srgb.hpp"
+#include "brougham/assets/material.hpp"
+#include "brougham/assets/mesh_cache.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/image/image_io.hpp"
+#include "brougham/image/srgb.hpp"
+#include "brougham/raster/framebuffer.hpp"
+#include "brougham/render/scene_renderer.hpp"
+#include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_assets.hpp"
 
 namespace brougham {
 namespace {

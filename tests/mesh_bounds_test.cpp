@@ -1,6 +1,6 @@
 // mesh_bounds / fit_matrix: llvmpipe_ref's --fit definition.
 
-#include "brougham/mesh_bounds.hpp"
+#include "brougham/assets/mesh_bounds.hpp"
 
 #include <cmath>
 

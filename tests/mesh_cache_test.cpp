@@ -1,6 +1,6 @@
 // MeshCache: one load per file, one variant per (file, normals mode).
 
-#include "brougham/mesh_cache.hpp"
+#include "brougham/assets/mesh_cache.hpp"
 
 #include <filesystem>
 #include <fstream>

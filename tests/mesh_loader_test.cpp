@@ -1,6 +1,6 @@
 // load_obj: triangulation, de-indexing, validation messages, warnings, colours, materials.
 
-#include "brougham/mesh_loader.hpp"
+#include "brougham/assets/mesh_loader.hpp"
 
 #include <filesystem>
 #include <fstream>

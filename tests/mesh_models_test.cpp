@@ -10,9 +10,9 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "brougham/mesh_bounds.hpp"
-#include "brougham/mesh_loader.hpp"
-#include "brougham/mesh_normals.hpp"
+#include "brougham/assets/mesh_bounds.hpp"
+#include "brougham/assets/mesh_loader.hpp"
+#include "brougham/assets/mesh_normals.hpp"
 
 namespace brougham {
 namespace {

@@ -1,10 +1,10 @@
 // with_normals: file, flat, smooth (welded across uv seams), automatic.
 
-#include "brougham/mesh_normals.hpp"
+#include "brougham/assets/mesh_normals.hpp"
 
 #include <gtest/gtest.h>
 
-#include "brougham/diagnostics.hpp"
+#include "brougham/core/diagnostics.hpp"
 
 namespace brougham {
 namespace {

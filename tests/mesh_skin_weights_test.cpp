@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/mesh_loader.hpp"
+#include "brougham/assets/mesh_loader.hpp"
+#include "brougham/core/diagnostics.hpp"
 #include "support/cli_process.hpp"
 
 using namespace brougham;

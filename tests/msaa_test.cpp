@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <memory>
 
-#include "brougham/debug_views.hpp"
-#include "brougham/image_io.hpp"
-#include "brougham/mesh_cache.hpp"
-#include "brougham/resolve.hpp"
+#include "brougham/assets/mesh_cache.hpp"
+#include "brougham/image/image_io.hpp"
+#include "brougham/raster/resolve.hpp"
+#include "brougham/views/view.hpp"
 #include "support/raster_test_support.hpp"
 
 namespace brougham {

@@ -7,13 +7,13 @@
 
 #include <gtest/gtest.h>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/mesh_cache.hpp"
-#include "brougham/quaternion.hpp"
-#include "brougham/scene.hpp"
-#include "brougham/scene_assets.hpp"
-#include "brougham/scene_renderer.hpp"
-#include "brougham/srgb.hpp"
+#include "brougham/assets/mesh_cache.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/image/srgb.hpp"
+#include "brougham/math/quaternion.hpp"
+#include "brougham/render/scene_renderer.hpp"
+#include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_assets.hpp"
 
 using namespace brougham;
 

@@ -4,7 +4,7 @@
 # sources are generated here; the public_headers_self_contained test builds them.
 file(GLOB_RECURSE public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
      ${PROJECT_SOURCE_DIR}/include/brougham/*.hpp)
-list(APPEND public_headers brougham/version.hpp) # generated into the build, installed too
+list(APPEND public_headers brougham/core/version.hpp) # generated into the build, installed too
 set(header_check_sources "")
 foreach(header ${public_headers})
   string(MAKE_C_IDENTIFIER ${header} name)

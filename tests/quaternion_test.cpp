@@ -1,7 +1,7 @@
 // What the tutorial gets right (its product, norm, normalization, axis/angle and composition
 // rule), and the library's correct matrix, each checked against GLM on seeded random cases.
 
-#include "brougham/quaternion.hpp"
+#include "brougham/math/quaternion.hpp"
 
 #include <cmath>
 #include <limits>

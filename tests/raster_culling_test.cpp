@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "brougham/transform.hpp"
+#include "brougham/math/transform.hpp"
 #include "support/raster_test_support.hpp"
 
 using namespace brougham;

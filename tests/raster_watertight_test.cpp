@@ -8,8 +8,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "brougham/camera.hpp"
-#include "brougham/quaternion.hpp"
+#include "brougham/math/camera.hpp"
+#include "brougham/math/quaternion.hpp"
 #include "support/raster_test_support.hpp"
 #include "support/tiny_obj_reader.hpp"
 

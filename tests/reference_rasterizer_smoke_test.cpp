@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "brougham/shaders/unlit_shader.hpp"
+#include "brougham/shading/unlit_shader.hpp"
 
 using namespace brougham;
 

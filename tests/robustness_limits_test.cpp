@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include "brougham/memory_budget.hpp"
-#include "brougham/mesh_cache.hpp"
-#include "brougham/scene.hpp"
-#include "brougham/scene_assets.hpp"
+#include "brougham/assets/mesh_cache.hpp"
+#include "brougham/render/memory_budget.hpp"
+#include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_assets.hpp"
 #include "support/cli_process.hpp"
 
 using namespace brougham::testing_support;

@@ -2,7 +2,7 @@
 // so they are checked like the file's own values, and their messages are located at the
 // override's text.
 
-#include "brougham/scene.hpp"
+#include "brougham/scene/scene.hpp"
 
 #include <numbers>
 #include <string>
@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "brougham/nearest_key.hpp"
+#include "brougham/core/nearest_key.hpp"
 
 namespace brougham {
 namespace {

@@ -2,7 +2,7 @@
 // "<file>:<line>:<col>: <key>: <what>" (DESIGN §4, issues 4 and 10). The scenes are written
 // out in full so each row's line and column can be checked by eye.
 
-#include "brougham/scene.hpp"
+#include "brougham/scene/scene.hpp"
 
 #include <ostream>
 #include <string>

@@ -2,7 +2,7 @@
 // the composition order of a list, paths relative to the scene, and the non-unit quaternion
 // warning (an error under --strict).
 
-#include "brougham/scene.hpp"
+#include "brougham/scene/scene.hpp"
 
 #include <cmath>
 #include <filesystem>

@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/scene.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/scene/scene.hpp"
 
 using namespace brougham;
 

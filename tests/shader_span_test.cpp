@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "brougham/shaders/lambert_shader.hpp"
+#include "brougham/shading/lambert_shader.hpp"
 
 namespace brougham {
 namespace {

@@ -12,14 +12,14 @@
 #include <gtest/gtest.h>
 
 #include "../docs/examples/toon_shader.hpp"
-#include "brougham/diagnostics.hpp"
-#include "brougham/framebuffer.hpp"
-#include "brougham/mesh_loader.hpp"
+#include "brougham/assets/mesh_loader.hpp"
+#include "brougham/assets/texture.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/math/transform.hpp"
+#include "brougham/raster/framebuffer.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"
 #include "brougham/raster/tiled_rasterizer.hpp"
-#include "brougham/shaders/blinn_phong_shader.hpp"
-#include "brougham/texture.hpp"
-#include "brougham/transform.hpp"
+#include "brougham/shading/blinn_phong_shader.hpp"
 #include "support/shading_test_support.hpp"
 
 namespace brougham {

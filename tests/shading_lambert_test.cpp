@@ -10,13 +10,13 @@
 #include <glm/matrix.hpp>
 #include <gtest/gtest.h>
 
-#include "brougham/framebuffer.hpp"
-#include "brougham/quaternion.hpp"
+#include "brougham/image/srgb.hpp"
+#include "brougham/math/quaternion.hpp"
+#include "brougham/math/transform.hpp"
+#include "brougham/raster/framebuffer.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"
 #include "brougham/raster/tiled_rasterizer.hpp"
-#include "brougham/shaders/lambert_shader.hpp"
-#include "brougham/srgb.hpp"
-#include "brougham/transform.hpp"
+#include "brougham/shading/lambert_shader.hpp"
 #include "support/shading_test_support.hpp"
 
 namespace brougham {

@@ -4,7 +4,7 @@
 // render (no acne), the 3×3 filter gives k/9 at the shadow's edge, and both rasterizers at any
 // thread count give the same bits.
 
-#include "brougham/shadow_map.hpp"
+#include "brougham/shading/shadow_map.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -16,12 +16,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "brougham/framebuffer.hpp"
-#include "brougham/mesh_bounds.hpp"
+#include "brougham/assets/mesh_bounds.hpp"
+#include "brougham/raster/framebuffer.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"
 #include "brougham/raster/tiled_rasterizer.hpp"
-#include "brougham/scene_renderer.hpp"
-#include "brougham/shaders/depth_shader.hpp"
+#include "brougham/render/scene_renderer.hpp"
+#include "brougham/shading/depth_shader.hpp"
 #include "support/shading_test_support.hpp"
 
 namespace brougham {

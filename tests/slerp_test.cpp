@@ -1,7 +1,7 @@
 // SLERP, which the tutorial leaves for later: shortest arc, constant speed, unit results, and a
 // normalized lerp where the angle is too small for sin θ to divide by.
 
-#include "brougham/quaternion.hpp"
+#include "brougham/math/quaternion.hpp"
 
 #include <cmath>
 

@@ -10,15 +10,15 @@
 
 #include <gtest/gtest.h>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/framebuffer.hpp"
-#include "brougham/image_io.hpp"
+#include "brougham/assets/texture.hpp"
+#include "brougham/assets/texture_cache.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/image/image_io.hpp"
+#include "brougham/image/srgb.hpp"
+#include "brougham/raster/framebuffer.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"
 #include "brougham/raster/tiled_rasterizer.hpp"
-#include "brougham/shaders/unlit_shader.hpp"
-#include "brougham/srgb.hpp"
-#include "brougham/texture.hpp"
-#include "brougham/texture_cache.hpp"
+#include "brougham/shading/unlit_shader.hpp"
 #include "support/shading_test_support.hpp"
 
 namespace brougham {

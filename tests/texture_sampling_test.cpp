@@ -7,10 +7,10 @@
 
 #include <gtest/gtest.h>
 
-#include "brougham/framebuffer.hpp"
+#include "brougham/assets/texture.hpp"
+#include "brougham/raster/framebuffer.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"
 #include "brougham/raster/tiled_rasterizer.hpp"
-#include "brougham/texture.hpp"
 #include "support/shading_test_support.hpp"
 
 namespace brougham {

@@ -12,15 +12,15 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "brougham/camera.hpp"
-#include "brougham/mesh_bounds.hpp"
-#include "brougham/shaders/blinn_phong_shader.hpp"
-#include "brougham/shaders/depth_shader.hpp"
-#include "brougham/shaders/lambert_shader.hpp"
-#include "brougham/shaders/normals_shader.hpp"
-#include "brougham/shaders/unlit_shader.hpp"
-#include "brougham/texture.hpp"
-#include "brougham/transform.hpp"
+#include "brougham/assets/mesh_bounds.hpp"
+#include "brougham/assets/texture.hpp"
+#include "brougham/math/camera.hpp"
+#include "brougham/math/transform.hpp"
+#include "brougham/shading/blinn_phong_shader.hpp"
+#include "brougham/shading/depth_shader.hpp"
+#include "brougham/shading/lambert_shader.hpp"
+#include "brougham/shading/normals_shader.hpp"
+#include "brougham/shading/unlit_shader.hpp"
 
 namespace brougham {
 namespace {

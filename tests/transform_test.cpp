@@ -1,6 +1,6 @@
 // world_from_object = T · R(q) · S and its normal matrix.
 
-#include "brougham/transform.hpp"
+#include "brougham/math/transform.hpp"
 
 #include <numbers>
 

@@ -1,7 +1,7 @@
 // What the tutorial (../shared/reference/quaternion-tutorial.md) gets wrong, each erratum shown
 // failing in the tutorial's own terms and the library's answer shown right.
 
-#include "brougham/quaternion.hpp"
+#include "brougham/math/quaternion.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -13,16 +13,16 @@
 #include <fstream>
 #include <numbers>
 
-#include <brougham/camera.hpp>
-#include <brougham/diagnostics.hpp>
-#include <brougham/image_io.hpp>
-#include <brougham/mesh_cache.hpp>
-#include <brougham/quaternion.hpp>
-#include <brougham/resolve.hpp>
-#include <brougham/scene.hpp>
-#include <brougham/scene_assets.hpp>
-#include <brougham/scene_renderer.hpp>
-#include <brougham/transform.hpp>
+#include <brougham/assets/mesh_cache.hpp>
+#include <brougham/core/diagnostics.hpp>
+#include <brougham/image/image_io.hpp>
+#include <brougham/math/camera.hpp>
+#include <brougham/math/quaternion.hpp>
+#include <brougham/math/transform.hpp>
+#include <brougham/raster/resolve.hpp>
+#include <brougham/render/scene_renderer.hpp>
+#include <brougham/scene/scene.hpp>
+#include <brougham/scene/scene_assets.hpp>
 
 namespace {
 

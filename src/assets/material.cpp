@@ -1,4 +1,4 @@
-#include "brougham/material.hpp"
+#include "brougham/assets/material.hpp"
 
 namespace brougham {
 namespace {

@@ -1,4 +1,4 @@
-#include "brougham/mesh_bounds.hpp"
+#include "brougham/assets/mesh_bounds.hpp"
 
 #include <algorithm>
 #include <cmath>

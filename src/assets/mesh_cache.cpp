@@ -1,9 +1,9 @@
-#include "brougham/mesh_cache.hpp"
+#include "brougham/assets/mesh_cache.hpp"
 
 #include <system_error>
 
-#include "brougham/mesh_loader.hpp"
-#include "brougham/mesh_normals.hpp"
+#include "brougham/assets/mesh_loader.hpp"
+#include "brougham/assets/mesh_normals.hpp"
 
 namespace brougham {
 

@@ -1,4 +1,4 @@
-#include "brougham/mesh_loader.hpp"
+#include "brougham/assets/mesh_loader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 
 #include <tiny_obj_loader.h>
 
-#include "obj_text.hpp"
+#include "assets/obj_text.hpp"
 
 namespace brougham {
 namespace {

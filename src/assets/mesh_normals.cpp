@@ -1,4 +1,4 @@
-#include "brougham/mesh_normals.hpp"
+#include "brougham/assets/mesh_normals.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "brougham/diagnostics.hpp"
+#include "brougham/core/diagnostics.hpp"
 
 namespace brougham {
 namespace {

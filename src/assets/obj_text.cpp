@@ -1,4 +1,4 @@
-#include "obj_text.hpp"
+#include "assets/obj_text.hpp"
 
 #include <cstddef>
 #include <map>

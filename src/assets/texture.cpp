@@ -1,4 +1,4 @@
-#include "brougham/texture.hpp"
+#include "brougham/assets/texture.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/srgb.hpp"
-#include "oiio_plugin/oiio_plugin.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/image/srgb.hpp"
+#include "image/oiio_plugin.hpp"
 
 namespace brougham {
 namespace {

@@ -1,4 +1,4 @@
-#include "brougham/texture_cache.hpp"
+#include "brougham/assets/texture_cache.hpp"
 
 #include <system_error>
 

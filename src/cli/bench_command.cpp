@@ -7,11 +7,11 @@
 #include <set>
 #include <sstream>
 
-#include "brougham/frame_benchmark.hpp"
-#include "brougham/mesh_cache.hpp"
-#include "brougham/scene.hpp"
-#include "brougham/scene_assets.hpp"
-#include "brougham/scene_renderer.hpp"
+#include "brougham/assets/mesh_cache.hpp"
+#include "brougham/frames/frame_benchmark.hpp"
+#include "brougham/render/scene_renderer.hpp"
+#include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_assets.hpp"
 #include "cli/command.hpp"
 #include "cli/render_options.hpp"
 

@@ -9,10 +9,10 @@
 
 #include <unistd.h>
 
-#include "brougham/atomic_file.hpp"
-#include "brougham/check_report.hpp"
-#include "brougham/diagnostics.hpp"
-#include "brougham/golden_check.hpp"
+#include "brougham/core/atomic_file.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/golden/check_report.hpp"
+#include "brougham/golden/golden_check.hpp"
 #include "cli/command.hpp"
 #include "cli/render_options.hpp"
 

@@ -6,9 +6,9 @@
 #include <memory>
 #include <string>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/image_compare.hpp"
-#include "brougham/image_io.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/golden/image_compare.hpp"
+#include "brougham/image/image_io.hpp"
 #include "cli/command.hpp"
 
 namespace brougham::cli {

@@ -7,8 +7,8 @@
 #include <iostream>
 #include <vector>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/version.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/core/version.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
 
@@ -17,7 +17,9 @@ namespace brougham::cli {
 void print_warning(const std::string& message) {
     std::cerr << "brougham: warning: " << message << '\n';
 }
-void print_error(const std::string& message) { std::cerr << "brougham: error: " << message << '\n'; }
+void print_error(const std::string& message) {
+    std::cerr << "brougham: error: " << message << '\n';
+}
 
 } // namespace brougham::cli
 

@@ -14,9 +14,9 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/euler.hpp"
-#include "brougham/quaternion.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/math/euler.hpp"
+#include "brougham/math/quaternion.hpp"
 #include "cli/command.hpp"
 
 namespace brougham::cli {

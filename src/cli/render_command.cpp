@@ -10,16 +10,16 @@
 
 #include <unistd.h>
 
-#include "brougham/animation.hpp"
-#include "brougham/debug_views.hpp"
-#include "brougham/frame_render.hpp"
-#include "brougham/frame_sequence.hpp"
-#include "brougham/image_io.hpp"
-#include "brougham/memory_budget.hpp"
-#include "brougham/mesh_cache.hpp"
-#include "brougham/scene.hpp"
-#include "brougham/scene_assets.hpp"
-#include "brougham/scene_renderer.hpp"
+#include "brougham/assets/mesh_cache.hpp"
+#include "brougham/frames/frame_render.hpp"
+#include "brougham/frames/frame_sequence.hpp"
+#include "brougham/image/image_io.hpp"
+#include "brougham/render/memory_budget.hpp"
+#include "brougham/render/scene_renderer.hpp"
+#include "brougham/scene/animation.hpp"
+#include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_assets.hpp"
+#include "brougham/views/view.hpp"
 #include "cli/command.hpp"
 #include "cli/render_options.hpp"
 

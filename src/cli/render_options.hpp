@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "brougham/scene.hpp"
-#include "brougham/scene_renderer.hpp"
+#include "brougham/render/scene_renderer.hpp"
+#include "brougham/scene/scene.hpp"
 
 namespace brougham::cli {
 

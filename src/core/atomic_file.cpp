@@ -1,4 +1,4 @@
-#include "brougham/atomic_file.hpp"
+#include "brougham/core/atomic_file.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -9,7 +9,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "brougham/diagnostics.hpp"
+#include "brougham/core/diagnostics.hpp"
 
 namespace brougham {
 

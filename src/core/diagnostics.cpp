@@ -1,4 +1,4 @@
-#include "brougham/diagnostics.hpp"
+#include "brougham/core/diagnostics.hpp"
 
 #include <utility>
 
@@ -25,15 +25,21 @@ Error::Error(FileLoc where, const std::string& message)
     , where_(std::move(where))
     , message_(message) {}
 
-Error::Error(const std::string& message) : std::runtime_error(message), message_(message) {}
+Error::Error(const std::string& message)
+    : std::runtime_error(message)
+    , message_(message) {}
 
 void Diagnostics::warn(const FileLoc& where, const std::string& message) {
     if (strict_) throw Error(where, message + " (an error under --strict)");
     warnings_.push_back(located(where, message));
 }
 
-void Diagnostics::warn(const std::string& message) { warn(FileLoc{}, message); }
+void Diagnostics::warn(const std::string& message) {
+    warn(FileLoc{}, message);
+}
 
-std::vector<std::string> Diagnostics::take_warnings() { return std::exchange(warnings_, {}); }
+std::vector<std::string> Diagnostics::take_warnings() {
+    return std::exchange(warnings_, {});
+}
 
 } // namespace brougham

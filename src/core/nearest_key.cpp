@@ -1,4 +1,4 @@
-#include "brougham/nearest_key.hpp"
+#include "brougham/core/nearest_key.hpp"
 
 #include <algorithm>
 #include <vector>

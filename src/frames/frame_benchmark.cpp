@@ -1,10 +1,10 @@
-#include "brougham/frame_benchmark.hpp"
+#include "brougham/frames/frame_benchmark.hpp"
 
 #include <algorithm>
 #include <chrono>
 
-#include "brougham/framebuffer.hpp"
-#include "brougham/resolve.hpp"
+#include "brougham/raster/framebuffer.hpp"
+#include "brougham/raster/resolve.hpp"
 
 namespace brougham {
 

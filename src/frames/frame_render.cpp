@@ -1,7 +1,7 @@
-#include "brougham/frame_render.hpp"
+#include "brougham/frames/frame_render.hpp"
 
-#include "brougham/animation.hpp"
-#include "brougham/resolve.hpp"
+#include "brougham/raster/resolve.hpp"
+#include "brougham/scene/animation.hpp"
 
 namespace brougham {
 

@@ -1,9 +1,9 @@
-#include "brougham/frame_sequence.hpp"
+#include "brougham/frames/frame_sequence.hpp"
 
 #include <charconv>
 #include <cstdio>
 
-#include "brougham/diagnostics.hpp"
+#include "brougham/core/diagnostics.hpp"
 
 namespace brougham {
 

@@ -1,5 +1,5 @@
 // The HTML report of a golden check (check_report.hpp): one page, images as data URIs.
-#include "brougham/check_report.hpp"
+#include "brougham/golden/check_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <span>
 #include <sstream>
 
-#include "brougham/atomic_file.hpp"
-#include "brougham/version.hpp"
-#include "markup_escape.hpp"
+#include "brougham/core/atomic_file.hpp"
+#include "brougham/core/version.hpp"
+#include "golden/markup_escape.hpp"
 
 namespace brougham {
 

@@ -1,11 +1,11 @@
 // The JUnit XML report of a golden check (check_report.hpp), in the dialect Jenkins, GitLab and
 // GitHub test reporters read: testsuites > testsuite > testcase with failure / error.
-#include "brougham/check_report.hpp"
+#include "brougham/golden/check_report.hpp"
 
 #include <cstdio>
 #include <sstream>
 
-#include "markup_escape.hpp"
+#include "golden/markup_escape.hpp"
 
 namespace brougham {
 

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <string>
 
-#include "brougham/image_compare.hpp"
+#include "brougham/golden/image_compare.hpp"
 
 namespace brougham {
 

@@ -1,6 +1,6 @@
 // Golden checking (golden_check.hpp): render, write the new image in each golden's format to a
 // private scratch folder, compare, and leave files only where the contract says.
-#include "brougham/golden_check.hpp"
+#include "brougham/golden/golden_check.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -13,13 +13,13 @@
 #include <span>
 #include <system_error>
 
-#include "brougham/atomic_file.hpp"
-#include "brougham/diagnostics.hpp"
-#include "brougham/frame_render.hpp"
-#include "brougham/image_io.hpp"
-#include "brougham/mesh_cache.hpp"
-#include "brougham/scene_assets.hpp"
-#include "brougham/scene_renderer.hpp"
+#include "brougham/assets/mesh_cache.hpp"
+#include "brougham/core/atomic_file.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/frames/frame_render.hpp"
+#include "brougham/image/image_io.hpp"
+#include "brougham/render/scene_renderer.hpp"
+#include "brougham/scene/scene_assets.hpp"
 
 namespace brougham {
 

@@ -5,15 +5,15 @@
 // when no pixel fails. Non-finite values are settled here before OIIO sees them: its compare
 // counts the first unmatched non-finite value as the max error without counting it as a
 // failure, and inf − inf would poison its sums.
-#include "brougham/image_compare.hpp"
+#include "brougham/golden/image_compare.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "brougham/diagnostics.hpp"
-#include "oiio_plugin/oiio_plugin.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "image/oiio_plugin.hpp"
 
 namespace brougham {
 

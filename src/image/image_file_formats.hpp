@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "brougham/image_io.hpp"
+#include "brougham/image/image_io.hpp"
 
 namespace brougham::formats {
 

@@ -1,12 +1,12 @@
 // Which writer handles which extension (the table is in image_io.hpp).
-#include "brougham/image_io.hpp"
+#include "brougham/image/image_io.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-#include "brougham/atomic_file.hpp"
-#include "brougham/diagnostics.hpp"
-#include "image_file_formats.hpp"
+#include "brougham/core/atomic_file.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "image/image_file_formats.hpp"
 
 namespace brougham {
 

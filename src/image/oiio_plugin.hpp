@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "brougham/image_io.hpp"
-#include "image_file_formats.hpp"
+#include "brougham/image/image_io.hpp"
+#include "image/image_file_formats.hpp"
 
 namespace brougham::oiio_plugin {
 

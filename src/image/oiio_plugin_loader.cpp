@@ -8,8 +8,8 @@
 #include <system_error>
 #include <vector>
 
-#include "brougham/diagnostics.hpp"
-#include "oiio_plugin/oiio_plugin.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "image/oiio_plugin.hpp"
 
 namespace brougham {
 

@@ -8,8 +8,8 @@
 
 #include <zlib.h>
 
-#include "brougham/diagnostics.hpp"
-#include "image_file_formats.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "image/image_file_formats.hpp"
 
 namespace {
 

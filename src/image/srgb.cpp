@@ -1,4 +1,4 @@
-#include "brougham/srgb.hpp"
+#include "brougham/image/srgb.hpp"
 
 #include <algorithm>
 #include <array>

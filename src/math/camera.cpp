@@ -1,4 +1,4 @@
-#include "brougham/camera.hpp"
+#include "brougham/math/camera.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "brougham/euler.hpp"
+#include "brougham/math/euler.hpp"
 
 #include <array>
 #include <cctype>

@@ -1,4 +1,4 @@
-#include "brougham/quaternion.hpp"
+#include "brougham/math/quaternion.hpp"
 
 #include <algorithm>
 #include <cmath>

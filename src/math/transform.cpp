@@ -1,4 +1,4 @@
-#include "brougham/transform.hpp"
+#include "brougham/math/transform.hpp"
 
 #include <glm/matrix.hpp>
 
@@ -13,7 +13,9 @@ glm::mat4 Transform::world_from_object() const {
     return m;
 }
 
-glm::mat3 Transform::normal_matrix() const { return normal_matrix_of(world_from_object()); }
+glm::mat3 Transform::normal_matrix() const {
+    return normal_matrix_of(world_from_object());
+}
 
 glm::mat3 normal_matrix_of(const glm::mat4& world_from_object) {
     return glm::transpose(glm::inverse(glm::mat3(world_from_object)));

@@ -3,7 +3,7 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
-#include "oiio_plugin.hpp"
+#include "image/oiio_plugin.hpp"
 
 namespace brougham::oiio_plugin {
 

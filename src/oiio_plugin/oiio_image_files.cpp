@@ -8,11 +8,11 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "brougham/atomic_file.hpp"
-#include "brougham/diagnostics.hpp"
-#include "brougham/image_io.hpp"
-#include "brougham/version.hpp"
-#include "image_file_formats.hpp"
+#include "brougham/core/atomic_file.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/core/version.hpp"
+#include "brougham/image/image_io.hpp"
+#include "image/image_file_formats.hpp"
 
 namespace brougham {
 

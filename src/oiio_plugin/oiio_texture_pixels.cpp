@@ -5,8 +5,8 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "brougham/diagnostics.hpp"
-#include "oiio_plugin.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "image/oiio_plugin.hpp"
 
 namespace brougham::oiio_plugin {
 

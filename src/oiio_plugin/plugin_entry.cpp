@@ -1,7 +1,7 @@
 // The module's one exported symbol: the table of its functions (oiio_plugin.hpp). Everything
 // else in the module is hidden, so its copies of brougham's helpers never meet the program's.
 
-#include "oiio_plugin.hpp"
+#include "image/oiio_plugin.hpp"
 
 extern "C" __attribute__((visibility("default"))) const brougham::oiio_plugin::Functions*
 brougham_oiio_plugin_v1() {

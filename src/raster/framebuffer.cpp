@@ -1,4 +1,4 @@
-#include "brougham/framebuffer.hpp"
+#include "brougham/raster/framebuffer.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -10,7 +10,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include "brougham/scene.hpp"
+#include "brougham/scene/scene.hpp"
 
 namespace brougham {
 

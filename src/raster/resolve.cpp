@@ -1,4 +1,4 @@
-#include "brougham/resolve.hpp"
+#include "brougham/raster/resolve.hpp"
 
 #include <algorithm>
 #include <bit>

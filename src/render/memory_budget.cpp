@@ -1,11 +1,11 @@
-#include "brougham/memory_budget.hpp"
+#include "brougham/render/memory_budget.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <set>
 #include <string>
 
-#include "brougham/diagnostics.hpp"
+#include "brougham/core/diagnostics.hpp"
 
 namespace brougham {
 

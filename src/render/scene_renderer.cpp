@@ -1,4 +1,4 @@
-#include "brougham/scene_renderer.hpp"
+#include "brougham/render/scene_renderer.hpp"
 
 #include <memory>
 #include <vector>
@@ -6,18 +6,18 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "brougham/lighting.hpp"
-#include "brougham/mesh_bounds.hpp"
+#include "brougham/assets/mesh_bounds.hpp"
+#include "brougham/math/transform.hpp"
+#include "brougham/raster/detail/stage_timer.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"
-#include "brougham/raster/stage_timer.hpp"
 #include "brougham/raster/tiled_rasterizer.hpp"
-#include "brougham/shaders/blinn_phong_shader.hpp"
-#include "brougham/shaders/depth_shader.hpp"
-#include "brougham/shaders/lambert_shader.hpp"
-#include "brougham/shaders/normals_shader.hpp"
-#include "brougham/shaders/unlit_shader.hpp"
-#include "brougham/shadow_map.hpp"
-#include "brougham/transform.hpp"
+#include "brougham/shading/blinn_phong_shader.hpp"
+#include "brougham/shading/depth_shader.hpp"
+#include "brougham/shading/lambert_shader.hpp"
+#include "brougham/shading/lighting.hpp"
+#include "brougham/shading/normals_shader.hpp"
+#include "brougham/shading/shadow_map.hpp"
+#include "brougham/shading/unlit_shader.hpp"
 
 namespace brougham {
 

@@ -1,4 +1,4 @@
-#include "brougham/animation.hpp"
+#include "brougham/scene/animation.hpp"
 
 #include <optional>
 

@@ -1,9 +1,9 @@
-#include "brougham/scene_assets.hpp"
+#include "brougham/scene/scene_assets.hpp"
 
 #include <filesystem>
 
-#include "brougham/mesh_bounds.hpp"
-#include "brougham/texture_cache.hpp"
+#include "brougham/assets/mesh_bounds.hpp"
+#include "brougham/assets/texture_cache.hpp"
 
 namespace brougham {
 

@@ -1,7 +1,7 @@
 // The `[[object]]` tables: mesh, placement, material, keyframes and spin
 // (docs/scene-format.md, "[[object]]" and "Animation").
 
-#include "scene_objects.hpp"
+#include "scene/scene_objects.hpp"
 
 #include <numbers>
 

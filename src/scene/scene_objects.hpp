@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "brougham/scene.hpp"
-#include "scene_reader.hpp"
+#include "brougham/scene/scene.hpp"
+#include "scene/scene_reader.hpp"
 
 namespace brougham {
 

@@ -1,7 +1,7 @@
 // SceneReader::orientation: the three ways a scene writes a rotation (docs/scene-format.md,
 // "Orientations"), each checked where it is written.
 
-#include "scene_reader.hpp"
+#include "scene/scene_reader.hpp"
 
 #include <array>
 #include <cmath>

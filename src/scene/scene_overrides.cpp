@@ -1,6 +1,6 @@
-#include "scene_overrides.hpp"
+#include "scene/scene_overrides.hpp"
 
-#include "toml_text_guard.hpp"
+#include "scene/toml_text_guard.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "brougham/diagnostics.hpp"
-#include "scene_reader.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "scene/scene_reader.hpp"
 
 namespace brougham {
 
@@ -92,7 +92,8 @@ private:
     toml::table parse_located(const std::string& text) const {
         toml::table document;
         try {
-            // The guarded order of src/toml_text_guard.hpp: shadow, then the check, then the text.
+            // The guarded order of src/scene/toml_text_guard.hpp: shadow, then the check, then the
+            // text.
             (void)toml::parse(ascii_shadow(text), std::string_view(origin_));
             if (first_non_ascii_outside_strings(text))
                 fail(path_ + ": a non-ASCII character outside a string (quote text values: " +

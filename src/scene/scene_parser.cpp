@@ -1,4 +1,4 @@
-#include "brougham/scene.hpp"
+#include "brougham/scene/scene.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -12,10 +12,10 @@
 #include <glm/geometric.hpp>
 #include <toml++/toml.h>
 
-#include "scene_objects.hpp"
-#include "scene_overrides.hpp"
-#include "scene_reader.hpp"
-#include "toml_text_guard.hpp"
+#include "scene/scene_objects.hpp"
+#include "scene/scene_overrides.hpp"
+#include "scene/scene_reader.hpp"
+#include "scene/toml_text_guard.hpp"
 
 // The scene format (DESIGN §4, docs/scene-format.md), section by section. Each reader checks
 // its table's keys, reads each value through SceneReader (types, finiteness, locations) and then
@@ -231,7 +231,8 @@ Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
     const std::string name = file.string();
     toml::table document;
     try {
-        // The guarded order of src/toml_text_guard.hpp: shadow, then the check, then the text.
+        // The guarded order of src/scene/toml_text_guard.hpp: shadow, then the check, then the
+        // text.
         (void)toml::parse(ascii_shadow(text), std::string_view(name));
         if (const auto at = first_non_ascii_outside_strings(text))
             throw Error(FileLoc{name, at->line, at->column},

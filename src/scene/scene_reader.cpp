@@ -1,4 +1,4 @@
-#include "scene_reader.hpp"
+#include "scene/scene_reader.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <span>
 
-#include "brougham/nearest_key.hpp"
+#include "brougham/core/nearest_key.hpp"
 
 namespace brougham {
 

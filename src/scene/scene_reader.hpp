@@ -16,8 +16,8 @@
 #include <glm/vec3.hpp>
 #include <toml++/toml.h>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/quaternion.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/math/quaternion.hpp"
 
 namespace brougham {
 

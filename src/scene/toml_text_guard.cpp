@@ -1,4 +1,4 @@
-#include "toml_text_guard.hpp"
+#include "scene/toml_text_guard.hpp"
 
 namespace brougham {
 

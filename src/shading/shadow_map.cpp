@@ -1,4 +1,4 @@
-#include "brougham/shadow_map.hpp"
+#include "brougham/shading/shadow_map.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -8,9 +8,9 @@
 
 #include "brougham/raster/primitive_stage.hpp"
 #include "brougham/raster/vertex_stage.hpp"
-#include "brougham/scene.hpp"
-#include "brougham/scene_assets.hpp"
-#include "brougham/scene_renderer.hpp"
+#include "brougham/render/scene_renderer.hpp"
+#include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_assets.hpp"
 
 namespace brougham::views {
 

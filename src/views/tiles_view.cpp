@@ -5,10 +5,10 @@
 
 #include <glm/common.hpp>
 
-#include "brougham/debug_views.hpp"
-#include "brougham/raster/tile_grid.hpp"
-#include "digit_font.hpp"
-#include "scene_triangles.hpp"
+#include "brougham/raster/detail/tile_grid.hpp"
+#include "brougham/views/view.hpp"
+#include "views/digit_font.hpp"
+#include "views/scene_triangles.hpp"
 
 namespace brougham {
 

@@ -1,4 +1,4 @@
-#include "brougham/debug_views.hpp"
+#include "brougham/views/view.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,8 +9,8 @@
 
 #include "brougham/raster/reference_rasterizer.hpp"
 #include "brougham/raster/tiled_rasterizer.hpp"
-#include "brougham/shaders/barycentric_view_shader.hpp"
-#include "brougham/shaders/uv_view_shader.hpp"
+#include "brougham/shading/barycentric_view_shader.hpp"
+#include "brougham/shading/uv_view_shader.hpp"
 #include "views/digit_font.hpp"
 #include "views/scene_triangles.hpp"
 

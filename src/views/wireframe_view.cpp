@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "brougham/debug_views.hpp"
-#include "scene_triangles.hpp"
+#include "brougham/views/view.hpp"
+#include "views/scene_triangles.hpp"
 
 namespace brougham {
 

@@ -7,13 +7,13 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/image_compare.hpp"
-#include "brougham/image_io.hpp"
-#include "brougham/mesh_bounds.hpp"
-#include "brougham/mesh_loader.hpp"
-#include "brougham/mesh_normals.hpp"
-#include "brougham/scene.hpp"
+#include "brougham/assets/mesh_bounds.hpp"
+#include "brougham/assets/mesh_loader.hpp"
+#include "brougham/assets/mesh_normals.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/golden/image_compare.hpp"
+#include "brougham/image/image_io.hpp"
+#include "brougham/scene/scene.hpp"
 
 namespace brougham::fuzz {
 

@@ -13,7 +13,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
-#include "brougham/quaternion.hpp"
+#include "brougham/math/quaternion.hpp"
 
 namespace brougham::test {
 

@@ -21,10 +21,10 @@
 #include <glm/vec4.hpp>
 #include <gtest/gtest.h>
 
-#include "brougham/framebuffer.hpp"
-#include "brougham/mesh.hpp"
+#include "brougham/assets/mesh.hpp"
 #include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/draw_stats.hpp"
+#include "brougham/raster/framebuffer.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"
 #include "brougham/raster/shader.hpp"
 #include "brougham/raster/tiled_rasterizer.hpp"

@@ -13,7 +13,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "brougham/mesh.hpp"
+#include "brougham/assets/mesh.hpp"
 
 namespace brougham::shading_test {
 

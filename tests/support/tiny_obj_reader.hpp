@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "brougham/mesh.hpp"
+#include "brougham/assets/mesh.hpp"
 
 namespace brougham::raster_test {
 

@@ -26,12 +26,12 @@
 
 #include <glm/vec3.hpp>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/mesh.hpp"
-#include "brougham/scene.hpp"
-#include "brougham/shaders/surface.hpp"
-#include "brougham/texture.hpp"
-#include "brougham/texture_cache.hpp"
+#include "brougham/assets/mesh.hpp"
+#include "brougham/assets/texture.hpp"
+#include "brougham/assets/texture_cache.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/scene/scene.hpp"
+#include "brougham/shading/surface.hpp"
 
 namespace brougham {
 

@@ -13,7 +13,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "brougham/wrap_mode.hpp"
+#include "brougham/assets/wrap_mode.hpp"
 
 namespace brougham {
 

@@ -10,7 +10,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include "brougham/mesh.hpp"
+#include "brougham/assets/mesh.hpp"
 
 namespace brougham {
 

@@ -13,9 +13,9 @@
 #include <memory>
 #include <utility>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/mesh.hpp"
-#include "brougham/scene.hpp"
+#include "brougham/assets/mesh.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/scene/scene.hpp"
 
 namespace brougham {
 

@@ -35,8 +35,8 @@
 
 #include <filesystem>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/mesh.hpp"
+#include "brougham/assets/mesh.hpp"
+#include "brougham/core/diagnostics.hpp"
 
 namespace brougham {
 

@@ -15,8 +15,8 @@
 // Triangle order, material ranges, uvs, colours and position_ids are kept. Results are
 // deterministic: sums run over triangles in order, never over hash-map iteration.
 
-#include "brougham/mesh.hpp"
-#include "brougham/scene.hpp"
+#include "brougham/assets/mesh.hpp"
+#include "brougham/scene/scene.hpp"
 
 namespace brougham {
 

@@ -25,7 +25,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
-#include "brougham/wrap_mode.hpp"
+#include "brougham/assets/wrap_mode.hpp"
 
 namespace brougham {
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <utility>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/texture.hpp"
+#include "brougham/assets/texture.hpp"
+#include "brougham/core/diagnostics.hpp"
 
 namespace brougham {
 

@@ -9,11 +9,11 @@
 
 #include <vector>
 
-#include "brougham/camera.hpp"
+#include "brougham/math/camera.hpp"
 #include "brougham/raster/draw_stats.hpp"
-#include "brougham/scene.hpp"
-#include "brougham/scene_assets.hpp"
-#include "brougham/scene_renderer.hpp"
+#include "brougham/render/scene_renderer.hpp"
+#include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_assets.hpp"
 
 namespace brougham {
 

@@ -9,13 +9,13 @@
 //   draw     render_view (debug_views.hpp) of the posed scene;
 //   resolve  resolve_framebuffer with the posed camera, then the scene's exposure and path.
 
-#include "brougham/debug_views.hpp"
-#include "brougham/framebuffer.hpp"
-#include "brougham/image.hpp"
+#include "brougham/image/image.hpp"
 #include "brougham/raster/draw_stats.hpp"
-#include "brougham/scene.hpp"
-#include "brougham/scene_assets.hpp"
-#include "brougham/scene_renderer.hpp"
+#include "brougham/raster/framebuffer.hpp"
+#include "brougham/render/scene_renderer.hpp"
+#include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_assets.hpp"
+#include "brougham/views/view.hpp"
 
 namespace brougham {
 

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "brougham/golden_check.hpp"
+#include "brougham/golden/golden_check.hpp"
 
 namespace brougham {
 

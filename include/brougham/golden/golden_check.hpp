@@ -41,8 +41,8 @@
 #include <string>
 #include <vector>
 
-#include "brougham/image_compare.hpp"
-#include "brougham/scene.hpp"
+#include "brougham/golden/image_compare.hpp"
+#include "brougham/scene/scene.hpp"
 
 namespace brougham {
 

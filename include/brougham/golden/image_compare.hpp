@@ -22,7 +22,7 @@
 #include <filesystem>
 #include <string>
 
-#include "brougham/image_io.hpp"
+#include "brougham/image/image_io.hpp"
 
 namespace brougham {
 

@@ -25,8 +25,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "brougham/image.hpp"
-#include "brougham/srgb.hpp"
+#include "brougham/image/image.hpp"
+#include "brougham/image/srgb.hpp"
 
 namespace brougham {
 

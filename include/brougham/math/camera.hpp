@@ -7,7 +7,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include "brougham/quaternion.hpp"
+#include "brougham/math/quaternion.hpp"
 
 namespace brougham {
 
@@ -34,7 +34,7 @@ struct Camera {
     // std::invalid_argument when eye == target or up is parallel to the view direction.
     static Camera look_at(glm::vec3 eye, glm::vec3 target, glm::vec3 up);
 
-    glm::mat4 camera_from_world() const; // the view matrix
+    glm::mat4 camera_from_world() const;            // the view matrix
     glm::mat4 clip_from_camera(float aspect) const; // aspect = width / height
     glm::mat4 clip_from_world(float aspect) const {
         return clip_from_camera(aspect) * camera_from_world();

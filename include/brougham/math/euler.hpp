@@ -18,7 +18,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "brougham/quaternion.hpp"
+#include "brougham/math/quaternion.hpp"
 
 namespace brougham {
 

@@ -5,7 +5,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include "brougham/quaternion.hpp"
+#include "brougham/math/quaternion.hpp"
 
 namespace brougham {
 

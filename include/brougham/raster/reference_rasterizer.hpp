@@ -10,13 +10,13 @@
 
 #include <vector>
 
-#include "brougham/framebuffer.hpp"
-#include "brougham/mesh.hpp"
+#include "brougham/assets/mesh.hpp"
+#include "brougham/raster/detail/stage_timer.hpp"
 #include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/draw_stats.hpp"
+#include "brougham/raster/framebuffer.hpp"
 #include "brougham/raster/pixel_stage.hpp"
 #include "brougham/raster/primitive_stage.hpp"
-#include "brougham/raster/stage_timer.hpp"
 #include "brougham/raster/vertex_stage.hpp"
 
 namespace brougham::raster {

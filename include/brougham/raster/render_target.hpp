@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "brougham/framebuffer.hpp"
+#include "brougham/raster/framebuffer.hpp"
 
 namespace brougham::raster {
 

@@ -8,9 +8,9 @@
 // Every pixel depends only on its own samples, so rows are resolved in parallel bands and the
 // result is the same bits for any thread count.
 
-#include "brougham/camera.hpp"
-#include "brougham/framebuffer.hpp"
-#include "brougham/image.hpp"
+#include "brougham/image/image.hpp"
+#include "brougham/math/camera.hpp"
+#include "brougham/raster/framebuffer.hpp"
 
 namespace brougham {
 

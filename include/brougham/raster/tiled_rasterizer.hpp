@@ -31,16 +31,16 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include "brougham/framebuffer.hpp"
-#include "brougham/mesh.hpp"
-#include "brougham/raster/block_coverage.hpp"
+#include "brougham/assets/mesh.hpp"
+#include "brougham/raster/detail/block_coverage.hpp"
+#include "brougham/raster/detail/stage_timer.hpp"
+#include "brougham/raster/detail/tile_bins.hpp"
+#include "brougham/raster/detail/tile_grid.hpp"
 #include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/draw_stats.hpp"
+#include "brougham/raster/framebuffer.hpp"
 #include "brougham/raster/pixel_stage.hpp"
 #include "brougham/raster/primitive_stage.hpp"
-#include "brougham/raster/stage_timer.hpp"
-#include "brougham/raster/tile_bins.hpp"
-#include "brougham/raster/tile_grid.hpp"
 #include "brougham/raster/vertex_stage.hpp"
 
 namespace brougham::raster {
@@ -238,11 +238,11 @@ private:
     // The 1× path: the sample is the pixel centre. Blocks are 8 pixels wide on the tile's own
     // 8-pixel grid (tiles are 64 wide), so a block row never leaves the tile; they are
     // classified from the edge functions' extremes over their pixel centres, and a partial
-    // block gets its 64-bit coverage mask from 8-lane integer rows (raster/block_coverage.hpp).
-    // Each block row goes to the pixel stage as spans of span_lanes pixels (shade_span_1x); a
-    // span cut short by the framebuffer's right edge goes pixel by pixel. Pixel order only matters
-    // within one triangle's fragments, which never overlap, so block and lane order do not change
-    // bits.
+    // block gets its 64-bit coverage mask from 8-lane integer rows
+    // (raster/detail/block_coverage.hpp). Each block row goes to the pixel stage as spans of
+    // span_lanes pixels (shade_span_1x); a span cut short by the framebuffer's right edge goes
+    // pixel by pixel. Pixel order only matters within one triangle's fragments, which never
+    // overlap, so block and lane order do not change bits.
     template <Shader S, int N>
     static void rasterize_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, int tile_x0,
                                      int x_lo, int y_lo, int x_hi, int y_hi,

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <cstring>
 
-#include "brougham/mesh.hpp"
+#include "brougham/assets/mesh.hpp"
 #include "brougham/raster/clip_vertex.hpp"
 #include "brougham/raster/shader.hpp"
 

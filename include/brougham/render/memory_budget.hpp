@@ -17,7 +17,7 @@
 #include <cstdint>
 #include <filesystem>
 
-#include "brougham/scene.hpp"
+#include "brougham/scene/scene.hpp"
 
 namespace brougham {
 

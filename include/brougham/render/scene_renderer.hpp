@@ -4,11 +4,11 @@
 
 #include <memory>
 
-#include "brougham/framebuffer.hpp"
 #include "brougham/raster/draw_stats.hpp"
+#include "brougham/raster/framebuffer.hpp"
 #include "brougham/raster/triangle_setup.hpp"
-#include "brougham/scene.hpp"
-#include "brougham/scene_assets.hpp"
+#include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_assets.hpp"
 
 namespace brougham {
 

@@ -8,8 +8,8 @@
 //   total = local * total   (local = one frame's rotation about the world axis)
 // renormalizing when |q|² drifts out of tolerance, so frame f is exactly what f steps give.
 
-#include "brougham/scene.hpp"
-#include "brougham/transform.hpp"
+#include "brougham/math/transform.hpp"
+#include "brougham/scene/scene.hpp"
 
 namespace brougham {
 

@@ -14,10 +14,10 @@
 
 #include <glm/vec3.hpp>
 
-#include "brougham/camera.hpp"
-#include "brougham/diagnostics.hpp"
-#include "brougham/transform.hpp"
-#include "brougham/wrap_mode.hpp"
+#include "brougham/assets/wrap_mode.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/math/camera.hpp"
+#include "brougham/math/transform.hpp"
 
 namespace brougham {
 

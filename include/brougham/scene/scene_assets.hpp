@@ -8,11 +8,11 @@
 
 #include <glm/mat4x4.hpp>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/material.hpp"
-#include "brougham/mesh.hpp"
-#include "brougham/mesh_cache.hpp"
-#include "brougham/scene.hpp"
+#include "brougham/assets/material.hpp"
+#include "brougham/assets/mesh.hpp"
+#include "brougham/assets/mesh_cache.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/scene/scene.hpp"
 
 namespace brougham {
 

@@ -9,7 +9,7 @@
 
 #include <glm/mat4x4.hpp>
 
-#include "brougham/mesh.hpp"
+#include "brougham/assets/mesh.hpp"
 #include "brougham/raster/shader.hpp"
 
 namespace brougham {

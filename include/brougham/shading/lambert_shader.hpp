@@ -15,10 +15,10 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
-#include "brougham/lighting.hpp"
 #include "brougham/raster/shader.hpp"
-#include "brougham/shaders/lit_varyings.hpp"
-#include "brougham/shaders/surface.hpp"
+#include "brougham/shading/lighting.hpp"
+#include "brougham/shading/lit_varyings.hpp"
+#include "brougham/shading/surface.hpp"
 
 namespace brougham {
 

@@ -18,8 +18,8 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-#include "brougham/scene.hpp"
-#include "brougham/shadow_map.hpp"
+#include "brougham/scene/scene.hpp"
+#include "brougham/shading/shadow_map.hpp"
 
 namespace brougham {
 

@@ -16,8 +16,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "brougham/assets/texture.hpp"
 #include "brougham/raster/shader.hpp"
-#include "brougham/texture.hpp"
 
 namespace brougham {
 

@@ -31,14 +31,14 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "brougham/diagnostics.hpp"
-#include "brougham/framebuffer.hpp"
-#include "brougham/image.hpp"
-#include "brougham/image_io.hpp"
+#include "brougham/core/diagnostics.hpp"
+#include "brougham/image/image.hpp"
+#include "brougham/image/image_io.hpp"
 #include "brougham/raster/draw_stats.hpp"
-#include "brougham/scene.hpp"
-#include "brougham/scene_assets.hpp"
-#include "brougham/scene_renderer.hpp"
+#include "brougham/raster/framebuffer.hpp"
+#include "brougham/render/scene_renderer.hpp"
+#include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_assets.hpp"
 
 namespace brougham {
 
@@ -100,8 +100,8 @@ inline constexpr glm::vec3 wire_color{1.0f, 0.45f, 0.0f}; // linear orange
 // edge. Edges are clipped to the image first.
 void draw_wireframe(const std::vector<ScreenEdge>& edges, glm::vec3 color, Image& image);
 
-// Set-up triangles per 64×64 tile (raster/tile_grid.hpp, row-major), counted from each
-// triangle's inclusive pixel box as raster/tile_bins.hpp bins them.
+// Set-up triangles per 64×64 tile (raster/detail/tile_grid.hpp, row-major), counted from each
+// triangle's inclusive pixel box as raster/detail/tile_bins.hpp bins them.
 std::vector<std::uint32_t> tile_triangle_counts(const Scene& scene, const SceneAssets& assets,
                                                 int width, int height);
 glm::vec3 tiles_heat_color(float t); // t in [0, 1]: black → blue → red → yellow → white

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "brougham/raster/tile_grid.hpp"
+#include "brougham/raster/detail/tile_grid.hpp"
 
 namespace brougham::raster {
 
