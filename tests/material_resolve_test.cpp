@@ -17,6 +17,8 @@
 #include "brougham/render/scene_renderer.hpp"
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_assets.hpp"
+#include "brougham/scene/scene_parser.hpp"
+#include "brougham/shading/surface.hpp"
 
 namespace brougham {
 namespace {
@@ -175,7 +177,7 @@ TEST(MaterialResolve, WrapIsTheScenesElseMapKdsClampOptionElseRepeat) {
     mtl.diffuse_wrap = WrapMode::clamp;
     const ResolvedMaterial clamped = resolve_material(&mtl, {}, cache, diagnostics, {}, {});
     EXPECT_EQ(clamped.wrap, WrapMode::clamp);
-    EXPECT_EQ(clamped.maps().wrap, WrapMode::clamp);
+    EXPECT_EQ(surface_maps(clamped).wrap, WrapMode::clamp);
     MaterialOverride repeat;
     repeat.wrap = WrapMode::repeat;
     EXPECT_EQ(resolve_material(&mtl, repeat, cache, diagnostics, {}, {}).wrap, WrapMode::repeat);

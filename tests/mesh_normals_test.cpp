@@ -2,6 +2,7 @@
 
 #include "brougham/assets/mesh_normals.hpp"
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "brougham/core/diagnostics.hpp"

@@ -11,6 +11,7 @@
 #include "brougham/assets/mesh_cache.hpp"
 #include "brougham/image/image_io.hpp"
 #include "brougham/raster/resolve.hpp"
+#include "brougham/scene/scene_parser.hpp"
 #include "brougham/views/view.hpp"
 #include "support/raster_test_support.hpp"
 

@@ -14,6 +14,7 @@
 #include "brougham/render/scene_renderer.hpp"
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_assets.hpp"
+#include "brougham/scene/scene_parser.hpp"
 
 using namespace brougham;
 

@@ -7,6 +7,7 @@
 #include "brougham/render/memory_budget.hpp"
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_assets.hpp"
+#include "brougham/scene/scene_parser.hpp"
 #include "support/cli_process.hpp"
 
 using namespace brougham::testing_support;

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "brougham/core/nearest_key.hpp"
+#include "brougham/scene/scene_parser.hpp"
 
 namespace brougham {
 namespace {

@@ -3,6 +3,7 @@
 // out in full so each row's line and column can be checked by eye.
 
 #include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_parser.hpp"
 
 #include <ostream>
 #include <string>

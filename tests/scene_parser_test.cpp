@@ -3,6 +3,7 @@
 // warning (an error under --strict).
 
 #include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_parser.hpp"
 
 #include <cmath>
 #include <filesystem>

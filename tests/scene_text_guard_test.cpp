@@ -5,6 +5,7 @@
 
 #include "brougham/core/diagnostics.hpp"
 #include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_parser.hpp"
 
 using namespace brougham;
 

@@ -23,6 +23,7 @@
 #include <brougham/render/scene_renderer.hpp>
 #include <brougham/scene/scene.hpp>
 #include <brougham/scene/scene_assets.hpp>
+#include <brougham/scene/scene_parser.hpp>
 
 namespace {
 

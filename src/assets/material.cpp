@@ -69,8 +69,9 @@ ResolvedMaterial resolve_material(const MeshMaterial* mtl, const MaterialOverrid
     return m;
 }
 
-ObjectMaterials resolve_object_materials(const SceneObject& object, const Mesh& mesh,
-                                         TextureCache& textures, Diagnostics& diagnostics) {
+ObjectMaterials resolve_object_materials(const Mesh& mesh, const MaterialOverride& scene,
+                                         const FileLoc& scene_where, TextureCache& textures,
+                                         Diagnostics& diagnostics) {
     ObjectMaterials out;
     const FileLoc mesh_file{mesh.path.string()};
     // Only the materials some face uses are resolved (an MTL may define many unused ones
@@ -86,11 +87,11 @@ ObjectMaterials resolve_object_materials(const SceneObject& object, const Mesh& 
     out.by_index.resize(mesh.materials.size());
     for (std::size_t i = 0; i < mesh.materials.size(); ++i)
         if (used[i])
-            out.by_index[i] = resolve_material(&mesh.materials[i], object.material, textures,
-                                               diagnostics, mesh_file, object.where);
+            out.by_index[i] = resolve_material(&mesh.materials[i], scene, textures, diagnostics,
+                                               mesh_file, scene_where);
     if (default_used)
-        out.fallback = resolve_material(nullptr, object.material, textures, diagnostics, mesh_file,
-                                        object.where);
+        out.fallback =
+            resolve_material(nullptr, scene, textures, diagnostics, mesh_file, scene_where);
     return out;
 }
 

@@ -12,6 +12,7 @@
 #include "brougham/render/scene_renderer.hpp"
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_assets.hpp"
+#include "brougham/scene/scene_parser.hpp"
 #include "cli/command.hpp"
 #include "cli/render_options.hpp"
 

@@ -19,6 +19,7 @@
 #include "brougham/scene/animation.hpp"
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_assets.hpp"
+#include "brougham/scene/scene_parser.hpp"
 #include "brougham/views/view.hpp"
 #include "cli/command.hpp"
 #include "cli/render_options.hpp"

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "brougham/image/image.hpp"
 #include "brougham/render/scene_renderer.hpp"
 #include "brougham/scene/scene.hpp"
 

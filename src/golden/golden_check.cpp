@@ -20,6 +20,7 @@
 #include "brougham/image/image_io.hpp"
 #include "brougham/render/scene_renderer.hpp"
 #include "brougham/scene/scene_assets.hpp"
+#include "brougham/scene/scene_parser.hpp"
 
 namespace brougham {
 

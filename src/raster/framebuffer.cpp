@@ -10,7 +10,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include "brougham/scene/scene.hpp"
+#include "brougham/image/image.hpp"
 
 namespace brougham {
 

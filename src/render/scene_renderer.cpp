@@ -1,6 +1,7 @@
 #include "brougham/render/scene_renderer.hpp"
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -23,6 +24,26 @@ namespace brougham {
 
 namespace {
 
+// The scene's lights as the shaders' uniforms (shading/lighting.hpp), in scene order.
+LightUniforms light_uniforms(std::span<const Light> lights) {
+    LightUniforms out;
+    for (const Light& light : lights) {
+        const glm::vec3 radiance = light.color * light.intensity;
+        switch (light.type) {
+        case LightType::ambient:
+            out.ambient += radiance;
+            break;
+        case LightType::directional:
+            out.directional.push_back({-glm::normalize(light.direction), radiance});
+            break;
+        case LightType::point:
+            out.point.push_back({light.position, radiance});
+            break;
+        }
+    }
+    return out;
+}
+
 // What one draw of one material range needs besides the material.
 struct ObjectDraw {
     glm::mat4 clip_from_object;
@@ -37,7 +58,7 @@ template <class Rasterizer>
 void draw_range(const Rasterizer& rasterizer, const Mesh& mesh, const ResolvedMaterial& material,
                 const LightUniforms& lights, const ObjectDraw& d, ShadingOverride view,
                 Framebuffer& fb, raster::DrawStats& stats) {
-    const SurfaceMaps maps = material.maps();
+    const SurfaceMaps maps = surface_maps(material);
     const Shading shading = view == ShadingOverride::normals ? Shading::normals : material.shading;
     switch (shading) {
     case Shading::unlit:

@@ -19,7 +19,8 @@ SceneAssets load_scene_assets(const Scene& scene, MeshCache& cache, Diagnostics&
         ObjectAssets loaded;
         loaded.mesh = cache.load(object.mesh, object.normals, diagnostics);
         if (object.fit) loaded.object_from_mesh = fit_matrix(*loaded.mesh);
-        loaded.materials = resolve_object_materials(object, *loaded.mesh, textures, diagnostics);
+        loaded.materials = resolve_object_materials(*loaded.mesh, object.material, object.where,
+                                                    textures, diagnostics);
         assets.objects.push_back(std::move(loaded));
     }
     return assets;

@@ -1,4 +1,4 @@
-#include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_parser.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 #include <toml++/toml.h>
 
+#include "brougham/image/image.hpp"
 #include "scene/scene_objects.hpp"
 #include "scene/scene_overrides.hpp"
 #include "scene/scene_reader.hpp"

@@ -14,6 +14,7 @@
 #include "brougham/golden/image_compare.hpp"
 #include "brougham/image/image_io.hpp"
 #include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_parser.hpp"
 
 namespace brougham::fuzz {
 

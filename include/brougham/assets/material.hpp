@@ -19,6 +19,7 @@
 // (MeshMaterial::defined false, reported by the loader): it resolves as the default material
 // with the checker for its texture, unless the scene gives material.texture.
 
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -29,11 +30,24 @@
 #include "brougham/assets/mesh.hpp"
 #include "brougham/assets/texture.hpp"
 #include "brougham/assets/texture_cache.hpp"
+#include "brougham/assets/wrap_mode.hpp"
 #include "brougham/core/diagnostics.hpp"
-#include "brougham/scene/scene.hpp"
-#include "brougham/shading/surface.hpp"
 
 namespace brougham {
+
+// The shading model: unlit (the colour as it is), Lambert, Blinn-Phong, or the world normal as
+// a colour (the normals view).
+enum class Shading { unlit, lambert, blinn_phong, normals };
+
+// The scene's inline material: each key present overrides the MTL's value.
+struct MaterialOverride {
+    std::optional<Shading> shading;
+    std::optional<glm::vec3> color; // linear RGB
+    std::optional<std::filesystem::path> texture;
+    std::optional<glm::vec3> specular;
+    std::optional<float> shininess;
+    std::optional<WrapMode> wrap;
+};
 
 struct ResolvedMaterial {
     std::string name; // the MTL name, empty for the default material
@@ -46,11 +60,6 @@ struct ResolvedMaterial {
     std::shared_ptr<const Texture> color_texture; // map_Kd / material.texture, may be null
     std::shared_ptr<const Texture> alpha_texture; // map_d, may be null
     WrapMode wrap = WrapMode::repeat;
-
-    // The shader's view of the maps (non-owning pointers into this material).
-    SurfaceMaps maps() const {
-        return {color_texture.get(), alpha_texture.get(), wrap, dissolve, ambient};
-    }
 };
 
 // One object's materials: one per MTL material of its mesh, and the default for faces that
@@ -72,8 +81,10 @@ ResolvedMaterial resolve_material(const MeshMaterial* mtl, const MaterialOverrid
                                   TextureCache& textures, Diagnostics& diagnostics,
                                   const FileLoc& mesh_file, const FileLoc& scene_where);
 
-// Every material of `mesh` for `object`.
-ObjectMaterials resolve_object_materials(const SceneObject& object, const Mesh& mesh,
-                                         TextureCache& textures, Diagnostics& diagnostics);
+// Every material of `mesh` that some face uses, each overridden by `scene` (an object's inline
+// material, written at `scene_where`); the others keep the default.
+ObjectMaterials resolve_object_materials(const Mesh& mesh, const MaterialOverride& scene,
+                                         const FileLoc& scene_where, TextureCache& textures,
+                                         Diagnostics& diagnostics);
 
 } // namespace brougham

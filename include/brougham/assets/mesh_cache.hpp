@@ -14,8 +14,8 @@
 #include <utility>
 
 #include "brougham/assets/mesh.hpp"
+#include "brougham/assets/mesh_normals.hpp"
 #include "brougham/core/diagnostics.hpp"
-#include "brougham/scene/scene.hpp"
 
 namespace brougham {
 

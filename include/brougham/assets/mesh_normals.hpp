@@ -16,9 +16,11 @@
 // deterministic: sums run over triangles in order, never over hash-map iteration.
 
 #include "brougham/assets/mesh.hpp"
-#include "brougham/scene/scene.hpp"
 
 namespace brougham {
+
+// The scene's `normals = "auto" | "file" | "flat" | "smooth"`.
+enum class NormalsMode { automatic, file, flat, smooth };
 
 // True when `mesh` carries one normal per vertex (from the file).
 bool has_vertex_normals(const Mesh& mesh);

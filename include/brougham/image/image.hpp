@@ -9,6 +9,11 @@
 
 namespace brougham {
 
+// Largest image side brougham draws, in pixels: a scene's width and height, --width and
+// --height, and every framebuffer. It bounds the framebuffer's memory and keeps the
+// rasterizer's 64-bit edge functions exact (raster/fixed_point.hpp gives the range proof).
+inline constexpr int max_image_side = 16384;
+
 // An extra named channel set written to EXR (`--aov normal` → normal.X, normal.Y, normal.Z).
 struct Aov {
     std::string name;                  // e.g. "normal", "object_id"

@@ -6,9 +6,10 @@
 #include <cstdint>
 #include <limits>
 
-#include "brougham/raster/triangle_setup.hpp"
-
 namespace brougham::raster {
+
+// Which faces set-up drops, by the sign of their snapped area (raster/triangle_setup.hpp).
+enum class FaceCull { none, back, front };
 
 struct DrawSettings {
     FaceCull cull = FaceCull::back;

@@ -20,14 +20,13 @@
 #include <cstdint>
 
 #include "brougham/raster/clip_vertex.hpp"
+#include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/edge_function.hpp"
 #include "brougham/raster/fixed_point.hpp"
 #include "brougham/raster/plane.hpp"
 #include "brougham/raster/shader.hpp"
 
 namespace brougham::raster {
-
-enum class FaceCull { none, back, front };
 
 struct Viewport {
     int width = 1, height = 1;

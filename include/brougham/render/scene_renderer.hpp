@@ -4,9 +4,9 @@
 
 #include <memory>
 
+#include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/draw_stats.hpp"
 #include "brougham/raster/framebuffer.hpp"
-#include "brougham/raster/triangle_setup.hpp"
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_assets.hpp"
 

@@ -14,16 +14,13 @@
 
 #include <glm/vec3.hpp>
 
-#include "brougham/assets/wrap_mode.hpp"
+#include "brougham/assets/material.hpp"
+#include "brougham/assets/mesh_normals.hpp"
 #include "brougham/core/diagnostics.hpp"
 #include "brougham/math/camera.hpp"
 #include "brougham/math/transform.hpp"
 
 namespace brougham {
-
-// Largest accepted image side, in pixels. It bounds the framebuffer's memory and keeps the
-// rasterizer's 64-bit edge functions exact (see raster/setup.hpp).
-inline constexpr int max_image_side = 16384;
 
 struct ImageSettings {
     int width = 640;
@@ -53,19 +50,7 @@ struct Light {
     FileLoc where;
 };
 
-enum class Shading { unlit, lambert, blinn_phong, normals };
 enum class CullMode { back, front, none };
-enum class NormalsMode { automatic, file, flat, smooth };
-
-// The scene's inline material: each key present overrides the MTL's value.
-struct MaterialOverride {
-    std::optional<Shading> shading;
-    std::optional<glm::vec3> color; // linear RGB
-    std::optional<std::filesystem::path> texture;
-    std::optional<glm::vec3> specular;
-    std::optional<float> shininess;
-    std::optional<WrapMode> wrap;
-};
 
 // `[animation]`: frame f (0-based) shows time f / fps seconds.
 struct AnimationSettings {
@@ -123,19 +108,5 @@ struct Scene {
     GoldenTolerances test;
     std::optional<AnimationSettings> animation; // empty: a still image (frame 0 only)
 };
-
-// Parses and validates a scene. Throws brougham::Error naming file:line:col and the key for
-// anything invalid; tolerable oddities (a non-unit quaternion) go to `diagnostics`.
-//
-// `overrides` are `--set` texts, "key.path=value" with a TOML value (`camera.fov_y=30`,
-// `object.0.orientation.angle=45`, `camera.projection="orthographic"`), applied in order to
-// the document before validation. Messages about an overridden value are located at
-// "--set <text>" instead of file:line:col.
-Scene parse_scene_file(const std::filesystem::path& file, Diagnostics& diagnostics,
-                       std::span<const std::string> overrides = {});
-
-// The same for text in memory; `file` names it in messages and anchors relative paths.
-Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
-                       Diagnostics& diagnostics, std::span<const std::string> overrides = {});
 
 } // namespace brougham

@@ -12,13 +12,11 @@
 // map's visibility at the point (shadow_map.hpp); other lights cost nothing for it.
 
 #include <cmath>
-#include <span>
 #include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-#include "brougham/scene/scene.hpp"
 #include "brougham/shading/shadow_map.hpp"
 
 namespace brougham {
@@ -76,26 +74,6 @@ void for_each_light(const LightUniforms& lights, const glm::vec3& world_position
         if (!(d2 > 0.0f)) continue;
         f(IncidentLight{offset / std::sqrt(d2), l.intensity / d2});
     }
-}
-
-// The scene's lights as uniforms.
-inline LightUniforms light_uniforms(std::span<const Light> lights) {
-    LightUniforms out;
-    for (const Light& light : lights) {
-        const glm::vec3 radiance = light.color * light.intensity;
-        switch (light.type) {
-        case LightType::ambient:
-            out.ambient += radiance;
-            break;
-        case LightType::directional:
-            out.directional.push_back({-glm::normalize(light.direction), radiance});
-            break;
-        case LightType::point:
-            out.point.push_back({light.position, radiance});
-            break;
-        }
-    }
-    return out;
 }
 
 } // namespace brougham

@@ -16,6 +16,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "brougham/assets/material.hpp"
 #include "brougham/assets/texture.hpp"
 #include "brougham/raster/shader.hpp"
 
@@ -35,6 +36,12 @@ struct SurfaceMaps {
     bool alpha_tested() const { return dissolve < 1.0f || alpha_texture || color_texture; }
     bool samples_uv() const { return color_texture || alpha_texture; } // reads uv and its gradient
 };
+
+// The shader's view of a resolved material's maps (non-owning pointers into `material`).
+inline SurfaceMaps surface_maps(const ResolvedMaterial& material) {
+    return {material.color_texture.get(), material.alpha_texture.get(), material.wrap,
+            material.dissolve, material.ambient};
+}
 
 struct SurfaceColor {
     glm::vec3 albedo;
