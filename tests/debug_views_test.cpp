@@ -5,17 +5,28 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <set>
+#include <string>
 
 #include <glm/geometric.hpp>
 
+#include "support/cli_process.hpp"
+
 #include "brougham/raster/detail/tile_grid.hpp"
 #include "brougham/raster/resolve.hpp"
+#include "brougham/views/depth_view.hpp"
+#include "brougham/views/overdraw_view.hpp"
+#include "brougham/views/tiles_view.hpp"
 #include "brougham/views/view.hpp"
+#include "brougham/views/wireframe_view.hpp"
 
 namespace brougham {
 namespace {
+
+using testing_support::TempDir;
 
 // An orthographic camera down −z whose world units are pixels: world (x, y) is window
 // (x + W/2, H/2 − y).
@@ -91,6 +102,24 @@ TEST(DepthView, PlaneFacingThePerspectiveCameraAtFiveUnits) {
     for (std::size_t p = 0; p < image.pixel_count(); ++p) ASSERT_NEAR(image.depth[p], 5.0, 1e-3);
     // One distance everywhere: the grey view maps it to the nearest grey, 255.
     for (const glm::vec3 g : depth_view(image)) ASSERT_EQ(g, glm::vec3(1.0f));
+}
+
+TEST(DepthView, WritesTheSamePngWhateverTheExtensionsCase) {
+    Scene scene = pixel_scene(16, 8);
+    SceneAssets assets;
+    add_object(scene, assets, quad({-4, -2, -1}, {4, 2, 1}));
+    Framebuffer fb = make_framebuffer(scene);
+    raster::DrawStats stats;
+    render_view(View::depth, scene, assets, RenderSettings{}, fb, stats);
+    const Image image = resolve_framebuffer(fb, scene.camera);
+    TempDir dir;
+    const auto bytes = [](const std::filesystem::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    write_view(View::depth, scene, assets, fb, image, dir.path / "d.png");
+    write_view(View::depth, scene, assets, fb, image, dir.path / "d.Png");
+    EXPECT_EQ(bytes(dir.path / "d.Png"), bytes(dir.path / "d.png")); // the raw grey PNG both
 }
 
 TEST(DepthView, TiltedPlaneUnderOrthographicIsLinearInX) {

@@ -239,8 +239,15 @@ TEST(ImageWrite, UnknownExtensionIsAnErrorAndCreatesNothing) {
         EXPECT_NE(std::string(e.what()).find("unknown extension '.xyz'"), std::string::npos);
     }
     EXPECT_TRUE(dir.entries().empty());
-    EXPECT_FALSE(is_writable_image_path("a.xyz"));
-    EXPECT_TRUE(is_writable_image_path("a.EXR"));
+}
+
+TEST(ImageFormatOf, FollowsTheExtensionWhateverItsCase) {
+    EXPECT_EQ(image_format_of("a.xyz"), ImageFormat::unknown);
+    EXPECT_EQ(image_format_of("a.EXR"), ImageFormat::exr);
+    EXPECT_EQ(image_format_of("d.Png"), ImageFormat::png);
+    EXPECT_EQ(image_format_of("a.JPEG"), ImageFormat::oiio_srgb8);
+    EXPECT_EQ(image_format_of("a.tiff"), ImageFormat::oiio_float);
+    EXPECT_EQ(image_format_of("png"), ImageFormat::unknown);
 }
 
 TEST(ImageRead, ErrorsNameTheFile) {

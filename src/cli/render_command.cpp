@@ -164,7 +164,7 @@ int run_render(const RenderOptions& options) {
                     " frames need a frame-number pattern, e.g. out/frame_%04d.png");
     const std::filesystem::path first_output =
         sequence ? frame_path(pattern, range.first) : std::filesystem::path(pattern);
-    if (!is_writable_image_path(first_output))
+    if (image_format_of(first_output) == ImageFormat::unknown)
         throw Error(
             "-o " + pattern +
             ": unknown image format (use .png, .exr, .tif, .hdr, .jpg, .bmp, .tga or .ppm)");

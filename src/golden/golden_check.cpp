@@ -68,7 +68,7 @@ void remove_if_present(const fs::path& path) {
 }
 
 bool is_exr(const fs::path& path) {
-    return path.extension() == ".exr";
+    return image_format_of(path) == ImageFormat::exr;
 }
 
 // The golden converted for display: its R, G, B through the sRGB table (an EXR), or the file.

@@ -10,48 +10,33 @@
 
 namespace brougham {
 
-namespace {
-
-enum class Format { png, exr, oiio_float, oiio_srgb8, unknown };
-
-std::string lower_extension(const std::filesystem::path& path) {
+ImageFormat image_format_of(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
-
-Format format_of(const std::filesystem::path& path) {
-    const std::string ext = lower_extension(path);
-    if (ext == ".png") return Format::png;
-    if (ext == ".exr") return Format::exr;
-    if (ext == ".tif" || ext == ".tiff" || ext == ".hdr") return Format::oiio_float;
+    if (ext == ".png") return ImageFormat::png;
+    if (ext == ".exr") return ImageFormat::exr;
+    if (ext == ".tif" || ext == ".tiff" || ext == ".hdr") return ImageFormat::oiio_float;
     if (ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tga" || ext == ".ppm")
-        return Format::oiio_srgb8;
-    return Format::unknown;
-}
-
-} // namespace
-
-bool is_writable_image_path(const std::filesystem::path& path) {
-    return format_of(path) != Format::unknown;
+        return ImageFormat::oiio_srgb8;
+    return ImageFormat::unknown;
 }
 
 WriteSummary write_image(const Image& image, const std::filesystem::path& path) {
-    switch (format_of(path)) {
-    case Format::png:
+    switch (image_format_of(path)) {
+    case ImageFormat::png:
         if (image.color.size() != image.pixel_count())
             throw Error(FileLoc{path.string()},
                         "image buffers do not match its size (internal error)");
         return write_png_rgb8(image.color, image.width, image.height, path, PixelEncoding::srgb,
                               image.exposure);
-    case Format::exr:
+    case ImageFormat::exr:
         return formats::write_exr(image, path);
-    case Format::oiio_float:
+    case ImageFormat::oiio_float:
         return formats::write_oiio_rgb(image, path, formats::RgbStorage::linear_float);
-    case Format::oiio_srgb8:
+    case ImageFormat::oiio_srgb8:
         return formats::write_oiio_rgb(image, path, formats::RgbStorage::srgb_uint8);
-    case Format::unknown:
+    case ImageFormat::unknown:
         break;
     }
     const std::string ext = path.extension().string();
@@ -67,7 +52,7 @@ int FloatImage::find_channel(const std::string& name) const {
 }
 
 void write_float_image(const FloatImage& image, const std::filesystem::path& path) {
-    if (lower_extension(path) != ".png") {
+    if (image_format_of(path) != ImageFormat::png) {
         formats::write_oiio_float_image(image, path);
         return;
     }

@@ -1,12 +1,13 @@
 // The tiles view: how many set-up triangles each 64×64 tile receives from binning.
 
+#include "brougham/views/tiles_view.hpp"
+
 #include <algorithm>
 #include <string>
 
 #include <glm/common.hpp>
 
 #include "brougham/raster/detail/tile_grid.hpp"
-#include "brougham/views/view.hpp"
 #include "views/digit_font.hpp"
 #include "views/scene_triangles.hpp"
 

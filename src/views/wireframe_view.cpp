@@ -1,9 +1,10 @@
 // The wireframe view: the set-up triangles' snapped edges, drawn over the shaded image.
 
+#include "brougham/views/wireframe_view.hpp"
+
 #include <algorithm>
 #include <cmath>
 
-#include "brougham/views/view.hpp"
 #include "views/scene_triangles.hpp"
 
 namespace brougham {

@@ -35,13 +35,20 @@ struct WriteSummary {
     std::size_t nan_components = 0; // NaN colour components written as 0
 };
 
+// The format an output path names by its extension, case-insensitively (the table above).
+enum class ImageFormat {
+    png,
+    exr,
+    oiio_float, // .tif .tiff .hdr
+    oiio_srgb8, // .jpg .jpeg .bmp .tga .ppm
+    unknown
+};
+ImageFormat image_format_of(const std::filesystem::path& path);
+
 // Writes `image` in the format its extension names (see above). The image must be
 // consistent: color has width·height entries; coverage and depth have width·height entries
 // or are empty (then EXR omits A or Z); each AOV has width·height·channels values.
 WriteSummary write_image(const Image& image, const std::filesystem::path& path);
-
-// True when write_image knows the extension of `path`.
-bool is_writable_image_path(const std::filesystem::path& path);
 
 // A one-channel 8-bit PNG of the values as they are (e.g. `--view overdraw` counts).
 void write_png_gray8(std::span<const std::uint8_t> values, int width, int height,
