@@ -22,7 +22,6 @@ Python 3 standard library only.
 import argparse
 import json
 import os
-import shutil
 import statistics
 import subprocess
 import sys
@@ -32,8 +31,14 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-LLVMPIPE_DIR = (ROOT / ".." / "shared" / "tools" / "llvmpipe_ref").resolve()
-MODELS = (ROOT / ".." / "shared" / "models" / "common-3d-test-models" / "data").resolve()
+# What the comparison reads from outside the repository, each from one environment variable:
+# the models (the tests' BROUGHAM_MODELS_DIR) and Mesa's llvmpipe harness.
+MODELS_DIR = Path(os.environ.get("BROUGHAM_MODELS_DIR", ROOT / ".." / "shared" / "models")).resolve()
+LLVMPIPE_DIR = Path(os.environ.get("BROUGHAM_LLVMPIPE_DIR",
+                                   ROOT / ".." / "shared" / "tools" / "llvmpipe_ref")).resolve()
+MODELS = MODELS_DIR / "common-3d-test-models" / "data"
+# How the bench scenes name the models folder (relative to bench/).
+SCENE_MODELS_PREFIX = "../../shared/models/"
 
 # name → (scene file, llvmpipe_ref arguments drawing the same mesh, camera and resolution).
 # The camera is llvmpipe_ref's default (eye 0,0,3, target 0, fov 45, near 0.1, far 100) in all.
@@ -71,7 +76,13 @@ def last_json(text):
     sys.exit(f"compare_llvmpipe: no JSON line in:\n{text}")
 
 
+def require_folder(path, variable):
+    if not path.is_dir():
+        sys.exit(f"compare_llvmpipe: {variable} ({path}) is absent: set {variable} to the folder")
+
+
 def ensure_llvmpipe(scratch, install):
+    require_folder(LLVMPIPE_DIR, "BROUGHAM_LLVMPIPE_DIR")
     if not Path("/usr/include/GL/osmesa.h").exists() or not Path("/usr/include/EGL/egl.h").exists():
         if not install:
             sys.exit("compare_llvmpipe: libosmesa6-dev / libegl-dev missing (drop --no-install)")
@@ -82,15 +93,32 @@ def ensure_llvmpipe(scratch, install):
     return exe
 
 
+def copy_scene(scene, scratch):
+    """The bench scene copied into scratch, its meshes named by absolute paths: the models
+    folder's from MODELS_DIR, the others resolved against bench/ (grid1m.obj stays beside it)."""
+    lines = []
+    for line in scene.read_text().splitlines():
+        key, eq, value = line.partition("=")
+        if key.strip() == "mesh" and eq:
+            mesh = value.strip().strip('"')
+            if mesh.startswith(SCENE_MODELS_PREFIX):
+                mesh = str(MODELS_DIR / mesh[len(SCENE_MODELS_PREFIX):])
+            elif mesh != "grid1m.obj":
+                mesh = str((scene.parent / mesh).resolve())
+            line = f'mesh = "{mesh}"'
+        lines.append(line)
+    copy = scratch / scene.name
+    copy.write_text("\n".join(lines) + "\n")
+    return copy
+
+
 def prepare_scenes(scratch):
+    require_folder(MODELS_DIR, "BROUGHAM_MODELS_DIR")
     grid = scratch / "grid1m.obj"
     if not grid.exists():
         subprocess.run([sys.executable, str(LLVMPIPE_DIR / "gen_mesh.py"), "grid", str(grid)],
                        check=True, stdout=subprocess.DEVNULL)
-    shutil.copy(HERE / "grid1m.toml", scratch / "grid1m.toml")
-    scenes = {name: HERE / scene for name, (scene, _) in CASES.items()}
-    scenes["grid1m"] = scratch / "grid1m.toml"
-    return scenes
+    return {name: copy_scene(HERE / scene, scratch) for name, (scene, _) in CASES.items()}
 
 
 def fmt(x, digits=1):

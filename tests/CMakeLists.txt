@@ -1,6 +1,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Real OBJ models nobody here wrote (the Stanford bunny, Spot, tinyobjloader's edge cases, ...)
+# live outside the repository. The tests that read them take the folder from here and skip,
+# naming it, when it is absent, so a clone without it still runs green.
+if(DEFINED ENV{BROUGHAM_MODELS_DIR})
+  set(models_dir_default "$ENV{BROUGHAM_MODELS_DIR}")
+else()
+  get_filename_component(models_dir_default "${PROJECT_SOURCE_DIR}/../shared/models" ABSOLUTE)
+endif()
+set(BROUGHAM_MODELS_DIR "${models_dir_default}" CACHE PATH
+    "Folder of third-party OBJ models the tests read (default ../shared/models)")
+
 # One GoogleTest binary for every unit test (tests/*_test.cpp).
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
                                          ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
@@ -10,7 +21,7 @@ target_link_libraries(brougham_tests PRIVATE brougham_core brougham_warnings GTe
 target_include_directories(brougham_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(brougham_tests PRIVATE
   BROUGHAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  BROUGHAM_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models"
+  BROUGHAM_MODELS_DIR="${BROUGHAM_MODELS_DIR}"
   BROUGHAM_EXECUTABLE="$<TARGET_FILE:brougham>")
 add_dependencies(brougham_tests brougham)
 gtest_discover_tests(brougham_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

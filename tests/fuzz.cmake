@@ -8,7 +8,7 @@
 # and BROUGHAM_VENDORED_PARSERS so tinyobjloader and toml++ are instrumented too): one libFuzzer
 # executable per harness, and a CTest test per target, label `fuzz`, that runs it for
 # BROUGHAM_FUZZ_SECONDS from the seed corpus tests/fuzz/corpus/<target>/ (plus, for obj, the
-# OBJ files of ../shared/models/tinyobjloader when present). New inputs go to the build tree's
+# OBJ files of BROUGHAM_MODELS_DIR/tinyobjloader when present). New inputs go to the build tree's
 # corpus, never to the source tree. A crash fails the test and leaves crash-* in
 # <build>/fuzz-artifacts/<target>/: fix the bug, then add the file to tests/fuzz/regressions/.
 option(BROUGHAM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
@@ -25,7 +25,7 @@ if(BROUGHAM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "BROUGHAM_FUZZ needs clang (libFuzzer): use the `fuzz` preset")
   endif()
-  set(shared_tinyobj_models "${PROJECT_SOURCE_DIR}/../shared/models/tinyobjloader/models")
+  set(shared_tinyobj_models "${BROUGHAM_MODELS_DIR}/tinyobjloader/models")
   foreach(target scene overrides obj image_compare)
     add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${target}.cpp
                                   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_harnesses.cpp)

@@ -1,5 +1,5 @@
-// Every .obj under ../shared/models loads or fails with an Error naming the file: no crash,
-// each under 10 s (DESIGN §8 traps; issue 10, item 3).
+// Every .obj under BROUGHAM_MODELS_DIR (default ../shared/models) loads or fails with an Error
+// naming the file: no crash, each under 10 s (DESIGN §8 traps; issue 10, item 3).
 
 #include <algorithm>
 #include <chrono>
@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 std::vector<fs::path> shared_objs() {
     std::vector<fs::path> files;
     std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(BROUGHAM_SHARED_MODELS, ec);
+    for (auto it = fs::recursive_directory_iterator(BROUGHAM_MODELS_DIR, ec);
          !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
         if (it->is_regular_file() && it->path().extension() == ".obj") files.push_back(it->path());
     std::sort(files.begin(), files.end());
@@ -30,8 +30,8 @@ std::vector<fs::path> shared_objs() {
 }
 
 TEST(MeshModels, EverySharedObjLoadsOrFailsCleanly) {
-    if (!fs::is_directory(BROUGHAM_SHARED_MODELS))
-        GTEST_SKIP() << "no shared models folder at " << BROUGHAM_SHARED_MODELS;
+    if (!fs::is_directory(BROUGHAM_MODELS_DIR))
+        GTEST_SKIP() << "BROUGHAM_MODELS_DIR (" << BROUGHAM_MODELS_DIR << ") is absent";
     const std::vector<fs::path> files = shared_objs();
     ASSERT_FALSE(files.empty());
     std::size_t loaded = 0, failed = 0;

@@ -1,7 +1,7 @@
-# Every OBJ under ../shared/models/ renders or fails with one clear message, within 10 s each
-# (issue 10, docs/robustness.md). This file has two modes:
+# Every OBJ under BROUGHAM_MODELS_DIR (default ../shared/models) renders or fails with one clear
+# message, within 10 s each (issue 10, docs/robustness.md). This file has two modes:
 #  - included by tests/CMakeLists.txt: registers one CTest test per OBJ (label `models`), or
-#    one skipped test saying why when ../shared/models is absent;
+#    one skipped test saying why when that folder is absent;
 #  - run as `cmake -DBROUGHAM=... -DMODEL=... -DWORK=... -P models_render_test.cmake`: writes a
 #    small scene (fit = true, 64x48) for MODEL, renders it and checks the outcome: exit 0 with
 #    the image written, or exit 1 with exactly one `brougham: error: ` line on stderr naming
@@ -57,10 +57,11 @@ if(CMAKE_SCRIPT_MODE_FILE)
   return()
 endif()
 
-set(shared_models "${PROJECT_SOURCE_DIR}/../shared/models")
+set(shared_models "${BROUGHAM_MODELS_DIR}")
 if(NOT IS_DIRECTORY "${shared_models}")
   add_test(NAME models_render_skipped
-           COMMAND ${CMAKE_COMMAND} -E echo "SKIP: ${shared_models} is absent, no models to render")
+           COMMAND ${CMAKE_COMMAND} -E echo
+                   "SKIP: BROUGHAM_MODELS_DIR (${shared_models}) is absent, no models to render")
   set_tests_properties(models_render_skipped PROPERTIES LABELS models
                        SKIP_REGULAR_EXPRESSION "SKIP:")
   return()

@@ -147,8 +147,9 @@ Quaternion random_orientation(SeededRandom& rng) {
 // times. 20 seeded random orientations, seen through a perspective camera.
 TYPED_TEST(RasterWatertight, ClosedMeshCoversEveryPixelAnEvenNumberOfTimes) {
     const std::filesystem::path path =
-        std::filesystem::path(BROUGHAM_SHARED_MODELS) / "common-3d-test-models/data/cow.obj";
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "closed test mesh not found: " << path;
+        std::filesystem::path(BROUGHAM_MODELS_DIR) / "common-3d-test-models/data/cow.obj";
+    if (!std::filesystem::exists(path))
+        GTEST_SKIP() << "closed test mesh not found: " << path << " (BROUGHAM_MODELS_DIR)";
     const Mesh cow = read_tiny_obj(path);
 
     // Centre the cow and scale it into the unit sphere.
