@@ -344,22 +344,24 @@ std::vector<int> usemtl_materials(const ObjData& data, std::vector<MeshMaterial>
     return ids;
 }
 
-} // namespace
+// Validate: what the faces hold, every corner index checked on the way.
+struct FaceCensus {
+    std::size_t corners = 0;     // triangle corners after fan triangulation: 3·(n − 2) per face
+    std::size_t with_normal = 0; // of the file's face corners
+    std::size_t with_uv = 0;
+    std::size_t lines = 0, points = 0;
+};
 
-Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
-    ObjData data = parse_obj(file);
+FaceCensus count_faces(const ObjData& data, const fs::path& file) {
     const tinyobj::attrib_t& attrib = data.attrib;
-    const FileLoc where{file.string()};
     const std::size_t position_count = attrib.vertices.size() / 3;
     const std::size_t normal_count = attrib.normals.size() / 3;
     const std::size_t uv_count = attrib.texcoords.size() / 2;
-
-    // Validate every corner; count corners, lines, points and which attributes corners have.
-    std::size_t corner_count = 0, with_normal = 0, with_uv = 0, lines = 0, points = 0;
+    FaceCensus census;
     for (const tinyobj::shape_t& shape : data.shapes) {
         const auto& indices = shape.mesh.indices;
-        lines += shape.lines.num_line_vertices.size();
-        points += shape.points.indices.size();
+        census.lines += shape.lines.num_line_vertices.size();
+        census.points += shape.points.indices.size();
         std::size_t corner = 0;
         for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
             const std::size_t n = shape.mesh.num_face_vertices[f];
@@ -371,47 +373,60 @@ Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
                 check_index(c.normal_index, normal_count, true, "normal", file, f + 1, shape.name);
                 check_index(c.texcoord_index, uv_count, true, "texture coordinate", file, f + 1,
                             shape.name);
-                with_normal += c.normal_index >= 0;
-                with_uv += c.texcoord_index >= 0;
+                census.with_normal += c.normal_index >= 0;
+                census.with_uv += c.texcoord_index >= 0;
             }
             corner += n;
-            if (n >= 3) corner_count += 3 * (n - 2);
+            if (n >= 3) census.corners += 3 * (n - 2);
         }
     }
-    if (corner_count / 3 > std::numeric_limits<std::uint32_t>::max() / 3)
-        throw Error(where, "too many triangles for 32-bit indices");
+    if (census.corners / 3 > std::numeric_limits<std::uint32_t>::max() / 3)
+        throw Error(FileLoc{file.string()}, "too many triangles for 32-bit indices");
+    return census;
+}
 
-    // Report what is skipped or partial, each once.
+// Which attributes the mesh keeps: normals only when every corner has one, uvs when any has
+// (the others get (0, 0)), colours when every position has one.
+struct AttributeUse {
+    bool normals = false, uvs = false, colors = false;
+};
+
+// Reports what is skipped or partial, each once, and decides which attributes to keep.
+AttributeUse report_and_choose_attributes(const ObjData& data, const FaceCensus& census,
+                                          const FileLoc& where, Diagnostics& diagnostics) {
     for (const std::string& message : data.warnings.others) diagnostics.warn(where, message);
-    if (lines + points > 0)
-        diagnostics.warn(where, "skipped " + plural(lines, "line") + " and " +
-                                    plural(points, "point") + " (only faces are drawn)");
+    if (census.lines + census.points > 0)
+        diagnostics.warn(where, "skipped " + plural(census.lines, "line") + " and " +
+                                    plural(census.points, "point") + " (only faces are drawn)");
     if (data.warnings.degenerate_faces > 0)
         diagnostics.warn(where, "skipped " + plural(data.warnings.degenerate_faces, "face") +
                                     " with fewer than 3 vertices");
-    const bool use_normals = corner_count > 0 && with_normal == corner_count;
-    if (with_normal > 0 && !use_normals)
-        diagnostics.warn(where, std::to_string(corner_count - with_normal) + " of " +
-                                    std::to_string(corner_count) +
+    AttributeUse use;
+    use.normals = census.corners > 0 && census.with_normal == census.corners;
+    if (census.with_normal > 0 && !use.normals)
+        diagnostics.warn(where, std::to_string(census.corners - census.with_normal) + " of " +
+                                    std::to_string(census.corners) +
                                     " face corners have no normal: the file's normals are "
                                     "ignored");
-    const bool use_uvs = with_uv > 0;
-    if (use_uvs && with_uv != corner_count)
-        diagnostics.warn(where, std::to_string(corner_count - with_uv) + " of " +
-                                    std::to_string(corner_count) +
+    use.uvs = census.with_uv > 0;
+    if (use.uvs && census.with_uv != census.corners)
+        diagnostics.warn(where, std::to_string(census.corners - census.with_uv) + " of " +
+                                    std::to_string(census.corners) +
                                     " face corners have no texture coordinate: they get (0, 0)");
-    const bool use_colors = position_count > 0 && attrib.colors.size() == attrib.vertices.size();
+    const std::size_t position_floats = data.attrib.vertices.size();
+    use.colors = position_floats >= 3 && data.attrib.colors.size() == position_floats;
+    return use;
+}
 
-    Mesh mesh;
-    mesh.path = file;
-    mesh.materials = convert_materials(data, file);
-    const std::vector<int> usemtl_ids = usemtl_materials(data, mesh.materials, file, diagnostics);
-
-    // De-index: one vertex per distinct (position, normal, uv) triple, triangles in file order.
+// De-index: one vertex per distinct (position, normal, uv) triple, triangles in file order,
+// each face fanned (tinyobjloader has triangulated already; a fan covers anything left over).
+// Appends the indices to mesh.indices; returns each triangle's material (−1: none).
+std::vector<int> weld_triangles(const ObjData& data, const AttributeUse& use,
+                                const std::vector<int>& usemtl_ids, std::size_t corner_count,
+                                CornerWelder& welder, Mesh& mesh) {
     mesh.indices.reserve(corner_count);
     std::vector<int> triangle_materials;
     triangle_materials.reserve(corner_count / 3);
-    CornerWelder welder(position_count, position_count);
     for (const tinyobj::shape_t& shape : data.shapes) {
         const auto& indices = shape.mesh.indices;
         std::size_t corner = 0;
@@ -424,10 +439,9 @@ Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
             const int material =
                 group == 0 || group > usemtl_ids.size() ? -1 : usemtl_ids[group - 1];
             auto weld = [&](const tinyobj::index_t& c) {
-                return welder.weld({c.vertex_index, use_normals ? c.normal_index : -1,
-                                    use_uvs ? c.texcoord_index : -1});
+                return welder.weld({c.vertex_index, use.normals ? c.normal_index : -1,
+                                    use.uvs ? c.texcoord_index : -1});
             };
-            // (tinyobjloader has triangulated already; a fan covers anything left over.)
             for (std::size_t k = 1; k + 1 < n; ++k) {
                 mesh.indices.push_back(weld(indices[corner]));
                 mesh.indices.push_back(weld(indices[corner + k]));
@@ -437,25 +451,28 @@ Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
             corner += n;
         }
     }
+    return triangle_materials;
+}
 
-    // Gather the vertices' attributes, rejecting non-finite values.
-    const auto& keys = welder.keys();
+// Gathers each welded vertex's attributes into the mesh's arrays, rejecting non-finite values.
+void gather_attributes(const tinyobj::attrib_t& attrib, const std::vector<CornerWelder::Key>& keys,
+                       const AttributeUse& use, const fs::path& file, Mesh& mesh) {
     mesh.positions.reserve(keys.size());
     mesh.position_ids.reserve(keys.size());
-    if (use_normals) mesh.normals.reserve(keys.size());
-    if (use_uvs) mesh.uvs.reserve(keys.size());
-    if (use_colors) mesh.colors.reserve(keys.size());
+    if (use.normals) mesh.normals.reserve(keys.size());
+    if (use.uvs) mesh.uvs.reserve(keys.size());
+    if (use.colors) mesh.colors.reserve(keys.size());
     for (const CornerWelder::Key& key : keys) {
         const float* p = &attrib.vertices[3 * static_cast<std::size_t>(key.position)];
         if (!finite(p, 3)) throw_not_finite(file, "position", key.position);
         mesh.positions.emplace_back(p[0], p[1], p[2]);
         mesh.position_ids.push_back(static_cast<std::uint32_t>(key.position));
-        if (use_normals) {
+        if (use.normals) {
             const float* nrm = &attrib.normals[3 * static_cast<std::size_t>(key.normal)];
             if (!finite(nrm, 3)) throw_not_finite(file, "normal", key.normal);
             mesh.normals.emplace_back(nrm[0], nrm[1], nrm[2]);
         }
-        if (use_uvs) {
+        if (use.uvs) {
             glm::vec2 uv{0.0f, 0.0f};
             if (key.uv >= 0) {
                 const float* t = &attrib.texcoords[2 * static_cast<std::size_t>(key.uv)];
@@ -464,21 +481,44 @@ Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
             }
             mesh.uvs.push_back(uv);
         }
-        if (use_colors) {
+        if (use.colors) {
             const float* c = &attrib.colors[3 * static_cast<std::size_t>(key.position)];
             if (!finite(c, 3)) throw_not_finite(file, "vertex colour", key.position);
             mesh.colors.emplace_back(c[0], c[1], c[2]);
         }
     }
+}
 
-    // Material ranges: consecutive triangles with the same material merge.
+// Material ranges: consecutive triangles with the same material merge.
+std::vector<MaterialRange> material_ranges_of(const std::vector<int>& triangle_materials) {
+    std::vector<MaterialRange> ranges;
     for (std::size_t t = 0; t < triangle_materials.size(); ++t) {
-        if (mesh.material_ranges.empty() ||
-            mesh.material_ranges.back().material != triangle_materials[t])
-            mesh.material_ranges.push_back(
-                {static_cast<std::uint32_t>(t), 0, triangle_materials[t]});
-        ++mesh.material_ranges.back().triangle_count;
+        if (ranges.empty() || ranges.back().material != triangle_materials[t])
+            ranges.push_back({static_cast<std::uint32_t>(t), 0, triangle_materials[t]});
+        ++ranges.back().triangle_count;
     }
+    return ranges;
+}
+
+} // namespace
+
+Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
+    const FileLoc where{file.string()};
+    const ObjData data = parse_obj(file);
+    const FaceCensus census = count_faces(data, file);
+    const AttributeUse use = report_and_choose_attributes(data, census, where, diagnostics);
+
+    Mesh mesh;
+    mesh.path = file;
+    mesh.materials = convert_materials(data, file);
+    const std::vector<int> usemtl_ids = usemtl_materials(data, mesh.materials, file, diagnostics);
+
+    const std::size_t position_count = data.attrib.vertices.size() / 3;
+    CornerWelder welder(position_count, position_count);
+    const std::vector<int> triangle_materials =
+        weld_triangles(data, use, usemtl_ids, census.corners, welder, mesh);
+    gather_attributes(data.attrib, welder.keys(), use, file, mesh);
+    mesh.material_ranges = material_ranges_of(triangle_materials);
     if (mesh.indices.empty()) diagnostics.warn(where, "has no faces: the mesh is empty");
     return mesh;
 }

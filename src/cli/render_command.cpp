@@ -7,6 +7,8 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -138,78 +140,87 @@ private:
     bool enabled_;
 };
 
-int run_render(const RenderOptions& options) {
-    const auto start = std::chrono::steady_clock::now();
-    std::map<std::string, double> ms;
-    Diagnostics diagnostics(options.strict);
+// Which frames a render draws and where each goes.
+struct FramePlan {
+    std::vector<int> frames;            // in order
+    bool sequence = false;              // a frame range (or a shard): -o is a pattern
+    std::string pattern;                // -o, or the default name
+    std::filesystem::path first_output; // the output of the range's first frame
 
-    Scene scene = parse_scene_file(options.scene, diagnostics, options.overrides);
-    flush_warnings(diagnostics);
-    if (options.width) scene.image.width = options.width;
-    if (options.height) scene.image.height = options.height;
+    std::filesystem::path output_of(int frame) const {
+        return sequence ? frame_path(pattern, frame) : first_output;
+    }
+};
 
-    // Which frames, and where each goes.
+FramePlan plan_frames(const RenderOptions& options, const Scene& scene) {
     const FrameRange range = options.frames.empty()
                                  ? FrameRange{0, scene.animation ? frame_count(scene) - 1 : 0}
                                  : parse_frame_range(options.frames, frame_count(scene));
-    const std::vector<int> frames =
+    FramePlan plan;
+    plan.frames =
         frames_to_render(range, options.shard.empty() ? Shard{} : parse_shard(options.shard));
-    const bool sequence = range.last > range.first || !options.shard.empty();
+    plan.sequence = range.last > range.first || !options.shard.empty();
     const std::string stem = options.scene.stem().string();
-    const std::string pattern = !options.output.empty() ? options.output.string()
-                                : sequence              ? stem + ".%04d.png"
-                                                        : stem + ".png";
-    if (sequence && !is_frame_pattern(pattern))
-        throw Error("-o " + pattern + ": " + std::to_string(range.last - range.first + 1) +
+    plan.pattern = !options.output.empty() ? options.output.string()
+                   : plan.sequence         ? stem + ".%04d.png"
+                                           : stem + ".png";
+    if (plan.sequence && !is_frame_pattern(plan.pattern))
+        throw Error("-o " + plan.pattern + ": " + std::to_string(range.last - range.first + 1) +
                     " frames need a frame-number pattern, e.g. out/frame_%04d.png");
-    const std::filesystem::path first_output =
-        sequence ? frame_path(pattern, range.first) : std::filesystem::path(pattern);
-    if (image_format_of(first_output) == ImageFormat::unknown)
+    plan.first_output =
+        plan.sequence ? frame_path(plan.pattern, range.first) : std::filesystem::path(plan.pattern);
+    return plan;
+}
+
+// Refuses, before anything is loaded, every output that cannot be written or must not be:
+// an unknown format, a missing folder, an input of the render, a golden.
+void check_outputs(const FramePlan& plan, const Scene& scene) {
+    if (image_format_of(plan.first_output) == ImageFormat::unknown)
         throw Error(
-            "-o " + pattern +
+            "-o " + plan.pattern +
             ": unknown image format (use .png, .exr, .tif, .hdr, .jpg, .bmp, .tga or .ppm)");
-    const std::filesystem::path folder = first_output.parent_path();
+    const std::filesystem::path folder = plan.first_output.parent_path();
     std::error_code folder_error;
     if (!folder.empty() && std::filesystem::exists(folder, folder_error) &&
         !std::filesystem::is_directory(folder, folder_error))
-        throw Error("-o " + pattern + ": '" + folder.string() +
+        throw Error("-o " + plan.pattern + ": '" + folder.string() +
                     "' is a file, not a folder (choose another output folder)");
     if (!folder.empty() && !std::filesystem::is_directory(folder, folder_error))
-        throw Error("-o " + pattern + ": the folder '" + folder.string() +
+        throw Error("-o " + plan.pattern + ": the folder '" + folder.string() +
                     "' does not exist (create it first)");
-    for (const int frame : frames)
-        check_output_is_not_an_input(sequence ? frame_path(pattern, frame) : first_output, scene);
-    check_output_is_not_a_golden(first_output);
-    // Before any mesh or framebuffer is allocated (docs/robustness.md).
-    check_memory_budget(scene);
+    for (const int frame : plan.frames) check_output_is_not_an_input(plan.output_of(frame), scene);
+    check_output_is_not_a_golden(plan.first_output);
+}
 
-    MeshCache cache;
-    const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
-    check_view_attributes(options.view, scene, assets, diagnostics);
-    flush_warnings(diagnostics);
-    ms["parse_load"] = ms_since(start);
+struct FramesWritten {
+    std::size_t done = 0, skipped = 0; // done includes the skipped ones
+    WriteSummary written;
+};
 
+// Draws, resolves and writes each planned frame with one renderer, stopping after the frame
+// being written when SIGINT arrives; phase times accumulate into `ms`.
+FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan, const Scene& scene,
+                            const SceneAssets& assets, raster::DrawStats& stats,
+                            std::map<std::string, double>& ms) {
     RenderSettings settings;
     settings.rasterizer = options.rasterizer;
     settings.threads = options.threads;
     const SceneRenderer renderer(settings); // its threads and working memory serve every frame
     Framebuffer fb = make_framebuffer(scene);
-    raster::DrawStats stats;
     Image image; // reused by every frame
-    WriteSummary written;
+    FramesWritten result;
     ms["draw"] = ms["resolve"] = ms["write"] = 0;
 
     interrupted = 0;
     const auto previous_handler = std::signal(SIGINT, on_interrupt);
-    const ProgressBar progress(frames.size());
-    std::size_t done = 0, skipped = 0;
-    for (const int frame : frames) {
+    const ProgressBar progress(plan.frames.size());
+    for (const int frame : plan.frames) {
         if (interrupted) break;
-        const std::filesystem::path output = sequence ? frame_path(pattern, frame) : first_output;
+        const std::filesystem::path output = plan.output_of(frame);
         std::error_code ec;
         if (options.resume && std::filesystem::exists(output, ec)) {
-            ++skipped;
-            progress.update(++done);
+            ++result.skipped;
+            progress.update(++result.done);
             continue;
         }
         auto phase = std::chrono::steady_clock::now();
@@ -223,20 +234,46 @@ int run_render(const RenderOptions& options) {
         phase = std::chrono::steady_clock::now();
         const WriteSummary frame_written =
             write_view(options.view, posed, assets, fb, image, output);
-        written.nan_components += frame_written.nan_components;
+        result.written.nan_components += frame_written.nan_components;
         ms["write"] += ms_since(phase);
-        progress.update(++done);
+        progress.update(++result.done);
     }
     std::signal(SIGINT, previous_handler);
+    return result;
+}
+
+int run_render(const RenderOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    std::map<std::string, double> ms;
+    Diagnostics diagnostics(options.strict);
+
+    Scene scene = parse_scene_file(options.scene, diagnostics, options.overrides);
+    flush_warnings(diagnostics);
+    if (options.width) scene.image.width = options.width;
+    if (options.height) scene.image.height = options.height;
+
+    const FramePlan plan = plan_frames(options, scene);
+    check_outputs(plan, scene);
+    // Before any mesh or framebuffer is allocated (docs/robustness.md).
+    check_memory_budget(scene);
+
+    MeshCache cache;
+    const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
+    check_view_attributes(options.view, scene, assets, diagnostics);
+    flush_warnings(diagnostics);
+    ms["parse_load"] = ms_since(start);
+
+    raster::DrawStats stats;
+    const FramesWritten result = render_frames(options, plan, scene, assets, stats, ms);
     ms["total"] = ms_since(start);
     if (options.stats) {
         const int threads = options.rasterizer == RasterizerKind::reference
                                 ? 1
                                 : rasterizer_thread_count(options.threads);
-        print_stats_json(options, scene, threads, stats, written.nan_components, ms);
+        print_stats_json(options, scene, threads, stats, result.written.nan_components, ms);
     }
     if (interrupted) {
-        print_error("interrupted after " + std::to_string(done - skipped) +
+        print_error("interrupted after " + std::to_string(result.done - result.skipped) +
                     " frame(s); every frame written is complete");
         return 130;
     }
