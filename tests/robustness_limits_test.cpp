@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "brougham/assets/mesh_cache.hpp"
+#include "brougham/raster/framebuffer.hpp"
 #include "brougham/render/memory_budget.hpp"
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_assets.hpp"
@@ -26,9 +27,21 @@ std::string scene_text(const std::string& mesh, const std::string& image, bool f
 
 } // namespace
 
+TEST(MemoryBudget, FramebufferByteCountIsWhatItsBuffersHold) {
+    for (const int samples : {1, 4}) {
+        const brougham::Framebuffer fb(10, 20, samples);
+        const std::uint64_t held = fb.colors().size() * sizeof(fb.colors()[0]) +
+                                   fb.depths().size() * sizeof(fb.depths()[0]) +
+                                   fb.object_ids().size() * sizeof(fb.object_ids()[0]) +
+                                   fb.overdraw().size() * sizeof(fb.overdraw()[0]);
+        EXPECT_EQ(brougham::Framebuffer::byte_count(10, 20, samples), held) << samples;
+    }
+}
+
 TEST(MemoryBudget, FramebufferEstimateCountsEverySample) {
     EXPECT_EQ(brougham::estimate_framebuffer_bytes(10, 20, 1), 200u * (28 + 24));
-    EXPECT_EQ(brougham::estimate_framebuffer_bytes(10, 20, 4), 200u * (4 * 28 + 24));
+    // Per sample colour 16, depth 4, id 4; per pixel overdraw 4, resolved image 20, output 4.
+    EXPECT_EQ(brougham::estimate_framebuffer_bytes(10, 20, 4), 200u * (4 * 24 + 4 + 24));
     // The largest accepted image at 4x: far beyond the budget, and no 32-bit overflow.
     EXPECT_GT(brougham::estimate_framebuffer_bytes(16384, 16384, 4), brougham::memory_budget_bytes);
     // A 4K frame at 4x fits easily.
@@ -42,10 +55,10 @@ TEST(MemoryBudget, RenderBeyondTheBudgetIsAClearErrorBeforeAllocating) {
                scene_text(cube, "width = 16384\nheight = 16384\nsamples = 4", false));
     const ProcessResult run = run_brougham(dir, "render huge.toml -o out.png", "timeout 20");
     EXPECT_EQ(run.exit_code, 1) << run.err;
-    // The scene is named as given on the command line; 16384² pixels × (4 × 28 + 24) bytes
-    // = 34.0 GiB.
-    EXPECT_EQ(run.err, "brougham: error: huge.toml: the render needs about 34.0 GiB (framebuffer "
-                       "16384x16384 at 4 sample(s): 34.0 GiB, meshes: 0.0 GiB), more than "
+    // The scene is named as given on the command line; 16384² pixels × (4 × 24 + 4 + 24) bytes
+    // = 31.0 GiB.
+    EXPECT_EQ(run.err, "brougham: error: huge.toml: the render needs about 31.0 GiB (framebuffer "
+                       "16384x16384 at 4 sample(s): 31.0 GiB, meshes: 0.0 GiB), more than "
                        "brougham's 8.0 GiB budget; lower [image] width/height or samples, or use "
                        "smaller meshes\n");
     EXPECT_FALSE(fs::exists(dir.path / "out.png"));

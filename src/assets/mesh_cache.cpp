@@ -7,7 +7,7 @@
 
 namespace brougham {
 
-std::filesystem::path MeshCache::key_of(const std::filesystem::path& file) {
+std::filesystem::path mesh_file_key(const std::filesystem::path& file) {
     std::error_code ec;
     std::filesystem::path key = std::filesystem::weakly_canonical(file, ec);
     if (ec) key = std::filesystem::absolute(file, ec).lexically_normal();
@@ -17,7 +17,7 @@ std::filesystem::path MeshCache::key_of(const std::filesystem::path& file) {
 
 std::shared_ptr<const Mesh> MeshCache::load(const std::filesystem::path& file,
                                             Diagnostics& diagnostics) {
-    const std::filesystem::path key = key_of(file);
+    const std::filesystem::path key = mesh_file_key(file);
     if (auto found = meshes_.find(key); found != meshes_.end()) return found->second;
     auto mesh = std::make_shared<const Mesh>(load_obj(file, diagnostics));
     meshes_.emplace(key, mesh);
@@ -33,7 +33,7 @@ std::shared_ptr<const Mesh> MeshCache::load(const std::filesystem::path& file, N
         if (!has_vertex_normals(*base) && !base->positions.empty()) (void)with_normals(*base, mode);
         return base;
     }
-    const auto key = std::make_pair(key_of(file), resolved);
+    const auto key = std::make_pair(mesh_file_key(file), resolved);
     if (auto found = variants_.find(key); found != variants_.end()) return found->second;
     auto variant = std::make_shared<const Mesh>(with_normals(*base, resolved));
     variants_.emplace(key, variant);

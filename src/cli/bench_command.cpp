@@ -9,6 +9,7 @@
 
 #include "brougham/assets/mesh_cache.hpp"
 #include "brougham/frames/frame_benchmark.hpp"
+#include "brougham/raster/framebuffer.hpp"
 #include "brougham/render/scene_renderer.hpp"
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_assets.hpp"
@@ -45,14 +46,6 @@ std::size_t mesh_bytes(const SceneAssets& assets) {
     return bytes;
 }
 
-// Bytes of the framebuffer (colour, depth and object id per sample, overdraw per pixel).
-std::size_t framebuffer_bytes(const Scene& scene) {
-    const std::size_t pixels = std::size_t(scene.image.width) * std::size_t(scene.image.height);
-    const std::size_t samples = pixels * std::size_t(scene.image.samples);
-    return samples * (sizeof(glm::vec4) + sizeof(float) + sizeof(std::uint32_t)) +
-           pixels * sizeof(std::uint32_t);
-}
-
 int run_bench(const BenchOptions& options) {
     Diagnostics diagnostics;
     Scene scene = parse_scene_file(options.scene, diagnostics, options.overrides);
@@ -81,8 +74,9 @@ int run_bench(const BenchOptions& options) {
         << ", \"threads\": " << threads << ", \"width\": " << scene.image.width
         << ", \"height\": " << scene.image.height << ", \"samples\": " << scene.image.samples
         << ", \"fragments\": " << s.fragments << ", \"culled\": " << s.culled
-        << ", \"mesh_bytes\": " << mesh_bytes(assets)
-        << ", \"framebuffer_bytes\": " << framebuffer_bytes(scene) << ", \"stages_ms_median\": {";
+        << ", \"mesh_bytes\": " << mesh_bytes(assets) << ", \"framebuffer_bytes\": "
+        << Framebuffer::byte_count(scene.image.width, scene.image.height, scene.image.samples)
+        << ", \"stages_ms_median\": {";
     const std::pair<const char*, double FrameTiming::*> stages[] = {
         {"clear", &FrameTiming::clear},           {"vertex", &FrameTiming::vertex},
         {"clip_setup", &FrameTiming::clip_setup}, {"binning", &FrameTiming::binning},

@@ -14,6 +14,15 @@
 
 namespace brougham {
 
+std::uint64_t Framebuffer::byte_count(int width, int height, int samples) {
+    // 64-bit throughout: 16384² pixels × 4 samples × 24 B overflows 32 bits many times.
+    const std::uint64_t pixels =
+        std::uint64_t(width > 0 ? width : 0) * std::uint64_t(height > 0 ? height : 0);
+    const std::uint64_t per_sample = sizeof(glm::vec4) + sizeof(float) + sizeof(std::uint32_t);
+    return pixels * std::uint64_t(samples > 0 ? samples : 1) * per_sample +
+           pixels * sizeof(std::uint32_t);
+}
+
 Framebuffer::Framebuffer(int width, int height, int samples)
     : width_(width)
     , height_(height)

@@ -5,7 +5,9 @@
 #include <set>
 #include <string>
 
+#include "brougham/assets/mesh_cache.hpp"
 #include "brougham/core/diagnostics.hpp"
+#include "brougham/raster/framebuffer.hpp"
 
 namespace brougham {
 
@@ -20,23 +22,20 @@ std::string gib(std::uint64_t bytes) {
 } // namespace
 
 std::uint64_t estimate_framebuffer_bytes(int width, int height, int samples) {
-    // 64-bit throughout: 16384² pixels × 4 samples × 28 B overflows 32 bits many times.
     const std::uint64_t pixels =
         std::uint64_t(width > 0 ? width : 0) * std::uint64_t(height > 0 ? height : 0);
-    return pixels * std::uint64_t(samples > 0 ? samples : 1) * framebuffer_bytes_per_sample +
-           pixels * image_bytes_per_pixel;
+    return Framebuffer::byte_count(width, height, samples) + pixels * image_bytes_per_pixel;
 }
 
 MemoryEstimate estimate_render_memory(const Scene& scene) {
     MemoryEstimate estimate;
     estimate.framebuffer =
         estimate_framebuffer_bytes(scene.image.width, scene.image.height, scene.image.samples);
-    // Count each file once, keyed like MeshCache (weakly canonical path).
+    // Count each file once, as MeshCache loads it once.
     std::set<std::filesystem::path> files;
     for (const SceneObject& object : scene.objects) {
+        if (!files.insert(mesh_file_key(object.mesh)).second) continue;
         std::error_code ec;
-        const std::filesystem::path key = std::filesystem::weakly_canonical(object.mesh, ec);
-        if (!files.insert(ec ? object.mesh : key).second) continue;
         const std::uintmax_t size = std::filesystem::file_size(object.mesh, ec);
         if (!ec) estimate.meshes += std::uint64_t(size) * mesh_bytes_per_file_byte;
     }
@@ -46,7 +45,8 @@ MemoryEstimate estimate_render_memory(const Scene& scene) {
         const std::uint64_t texels =
             std::uint64_t(light.shadow_map_size) * std::uint64_t(light.shadow_map_size);
         estimate.shadow_maps += texels * sizeof(float);
-        largest_pass = std::max(largest_pass, texels * framebuffer_bytes_per_sample);
+        largest_pass = std::max(
+            largest_pass, Framebuffer::byte_count(light.shadow_map_size, light.shadow_map_size, 1));
     }
     estimate.shadow_maps += largest_pass;
     return estimate;

@@ -3,9 +3,9 @@
 //
 // The caller owns the cache (no global state) and keeps it alive while the meshes are drawn;
 // the meshes themselves are shared, immutable and outlive the cache if a caller holds them.
-// Files are keyed by std::filesystem::weakly_canonical path, so "a/../m.obj" and "m.obj" are
-// one file. A file that fails to load throws each time it is asked for (nothing is cached).
-// Not thread-safe: one thread loads the scene.
+// Files are keyed by mesh_file_key, so "a/../m.obj" and "m.obj" are one file. A file that fails to
+// load throws each time it is asked for (nothing is cached). Not thread-safe: one thread loads the
+// scene.
 
 #include <cstddef>
 #include <filesystem>
@@ -18,6 +18,11 @@
 #include "brougham/core/diagnostics.hpp"
 
 namespace brougham {
+
+// The key a mesh file is loaded under: its std::filesystem::weakly_canonical path (else the
+// absolute, else the given path, lexically normalised). Whatever counts mesh files counts them
+// by this key, as the cache loads them.
+std::filesystem::path mesh_file_key(const std::filesystem::path& file);
 
 class MeshCache {
 public:
@@ -34,8 +39,6 @@ public:
     void clear();
 
 private:
-    static std::filesystem::path key_of(const std::filesystem::path& file);
-
     std::map<std::filesystem::path, std::shared_ptr<const Mesh>> meshes_;
     std::map<std::pair<std::filesystem::path, NormalsMode>, std::shared_ptr<const Mesh>> variants_;
 };

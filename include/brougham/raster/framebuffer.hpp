@@ -24,6 +24,11 @@ public:
     int height() const { return height_; }
     int samples() const { return samples_; }
 
+    // Bytes the buffers of a width × height framebuffer with `samples` per pixel hold: per
+    // sample its colour, depth and object id, per pixel its overdraw count. What the memory
+    // budget counts before one is allocated.
+    static std::uint64_t byte_count(int width, int height, int samples);
+
     std::size_t sample_index(int x, int y, int s) const {
         return (std::size_t(y) * std::size_t(width_) + std::size_t(x)) * std::size_t(samples_) +
                std::size_t(s);

@@ -4,9 +4,9 @@
 // out-of-memory kill half-way through a CI job.
 //
 // The estimate is an upper bound of the big buffers, not an exact account:
-// - framebuffer: per sample a linear RGBA float colour (16 B), a float depth (4 B), an overdraw
-//   count (4 B) and an object id (4 B); per pixel the resolved image (RGB float colour 12 B,
-//   coverage 4 B, depth 4 B) and the 8-bit encoded output (4 B);
+// - framebuffer: what Framebuffer::byte_count says it holds (per sample its colour, depth and
+//   object id, per pixel its overdraw count), plus per pixel the resolved image (RGB float
+//   colour 12 B, coverage 4 B, depth 4 B) and the 8-bit encoded output (4 B);
 // - meshes: each distinct OBJ file counts mesh_bytes_per_file_byte times its size, what
 //   tinyobjloader's arrays plus the de-indexed Mesh need for the densest OBJ text
 //   (`f 1 1 1` lines: 2.7 bytes per face corner); a file referenced many times counts once,
@@ -26,7 +26,6 @@ namespace brougham {
 // on one machine renders (or is refused) the same way on every other.
 inline constexpr std::uint64_t memory_budget_bytes = std::uint64_t(8) << 30;
 
-inline constexpr std::uint64_t framebuffer_bytes_per_sample = 16 + 4 + 4 + 4;
 inline constexpr std::uint64_t image_bytes_per_pixel = 12 + 4 + 4 + 4;
 inline constexpr std::uint64_t mesh_bytes_per_file_byte = 16;
 
@@ -41,7 +40,8 @@ struct MemoryEstimate {
 std::uint64_t estimate_framebuffer_bytes(int width, int height, int samples);
 
 // The estimate for rendering `scene` at its [image] size (mesh files that cannot be read
-// count 0: loading them reports the problem).
+// count 0: loading them reports the problem). Mesh files are counted once each, by the key
+// MeshCache loads them under (mesh_file_key).
 MemoryEstimate estimate_render_memory(const Scene& scene);
 
 // Throws Error("<scene file>: ...") naming both parts of the estimate, the budget and what to
