@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""brougham against Mesa's llvmpipe, side by side, in one run (DESIGN §7, issue 8).
+"""brougham against Mesa's llvmpipe, side by side, in one run.
 
     bench/compare_llvmpipe.py [--brougham BUILD/brougham] [--frames 20] [--rounds 3]
                               [--cases bunny,ogre,...] [--scratch DIR] [--no-install]
@@ -17,6 +17,7 @@ What it does, all in this one run on this one machine:
      (os.wait4's ru_maxrss);
   4. prints the table as Markdown (ratio = brougham / llvmpipe: below 1 brougham is faster).
 Timings on a shared machine are noisy: only ratios measured in the same run mean anything.
+The runs so far, and the targets they are measured against, are in bench/RESULTS.md.
 Python 3 standard library only.
 """
 import argparse

@@ -25,8 +25,8 @@ target_include_directories(brougham_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(brougham_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}) # private headers
 target_compile_features(brougham_core PUBLIC cxx_std_20)
-# Determinism (DESIGN §6): no contraction into FMA, here and in consumers that instantiate the
-# header-only raster loop with their own shaders. No -ffast-math, no -march=native.
+# Determinism (docs/design.md §5): no contraction into FMA, here and in consumers that
+# instantiate the header-only raster loop with their own shaders. No -ffast-math, no -march=native.
 # -fno-math-errno and -fno-trapping-math change no result — sqrt is still the IEEE square root
 # and every operation still rounds the same — they only drop errno and floating-point traps
 # (which nothing here enables), so the 8-lane shader loops can vectorize a sqrt and a select.

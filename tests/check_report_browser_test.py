@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The `brougham check` report in a real browser (issue 6, DESIGN §6).
+"""The `brougham check` report in a real browser (docs/design.md §5, tests/README.md).
 
 Makes a small check run with one unchanged scene, one deliberately changed scene (the cube's
 colour) and one scene without a golden; loads the report page in headless Chromium; asserts

@@ -1,4 +1,4 @@
-# The project's golden suite (DESIGN §6, tests/README.md): one CTest test per scene,
+# The project's golden suite (docs/design.md §5, tests/README.md): one CTest test per scene,
 # `golden.<stem>`, running
 #   brougham check scenes/<stem>.toml --golden golden_images --report <build>/check-report/<stem>
 # from the source folder. Scenes are globbed with CONFIGURE_DEPENDS, so a new scene (and its

@@ -1,5 +1,5 @@
 // Every .obj under ../shared/models loads or fails with an Error naming the file: no crash,
-// each under 10 s (DESIGN §8 traps; issue 10, item 3).
+// each under 10 s (docs/meshes.md, "What is checked"; docs/robustness.md).
 
 #include <algorithm>
 #include <chrono>

@@ -1,5 +1,5 @@
 # Every OBJ under ../shared/models/ renders or fails with one clear message, within 10 s each
-# (issue 10, docs/robustness.md). This file has two modes:
+# (docs/robustness.md). This file has two modes:
 #  - included by tests/CMakeLists.txt: registers one CTest test per OBJ (label `models`), or
 #    one skipped test saying why when ../shared/models is absent;
 #  - run as `cmake -DBROUGHAM=... -DMODEL=... -DWORK=... -P models_render_test.cmake`: writes a

@@ -1,6 +1,6 @@
 // One object posed three ways — { axis, angle }, the equivalent { quaternion }, and a list of
 // rotations composing to the same orientation — renders the same image, up to the last-bit
-// rounding of the matrices moving a snapped vertex (at most 0.01 % of pixels, issue 4).
+// rounding of the matrices moving a snapped vertex (at most 0.01 % of pixels).
 
 #include <cmath>
 #include <string>

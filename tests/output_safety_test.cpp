@@ -1,4 +1,4 @@
-// Safe outputs (issue 10, docs/robustness.md): every way `render -o` can go wrong is a clear
+// Safe outputs (docs/robustness.md): every way `render -o` can go wrong is a clear
 // one-line error with exit status 1 that creates no file and changes none.
 
 #include <map>

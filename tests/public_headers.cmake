@@ -1,4 +1,4 @@
-# Public headers are self-contained (DESIGN §1): each compiles alone, as the first and only
+# Public headers are self-contained (docs/design.md §1): each compiles alone, as the first and only
 # include of a translation unit, with nothing but what brougham::brougham_core gives a consumer
 # (its include directories and dependencies; no project-specific definitions). The one-line
 # sources are generated here; the public_headers_self_contained test builds them.

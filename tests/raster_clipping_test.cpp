@@ -1,4 +1,4 @@
-// Clipping seen through whole draws (DESIGN.md §3): homogeneous near/far clipping before the
+// Clipping seen through whole draws (docs/design.md §3): homogeneous near/far clipping before the
 // divide, and a guard band in x/y. The coverage of each triangle is compared with the analytic
 // visible region: the ray through each sample centre meets the triangle's plane, in double,
 // at a camera depth d = −z_camera, and the sample is covered when that point is inside the

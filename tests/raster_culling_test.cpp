@@ -1,4 +1,4 @@
-// Culling (DESIGN.md §1, §3): counter-clockwise in y-up NDC is the front; a mirroring object
+// Culling (docs/design.md §3, §4): counter-clockwise in y-up NDC is the front; a mirroring object
 // transform (det(world_from_object) < 0, DrawSettings::mirrored) flips the sense; culling is
 // decided on the sign of the snapped integer area, after clipping.
 

@@ -1,4 +1,4 @@
-// The fill rule (DESIGN.md §3): a sample is covered when it is inside all three edges, and a
+// The fill rule (docs/design.md §3): a sample is covered when it is inside all three edges, and a
 // sample exactly on an edge belongs to the triangle for which that edge is top or left, in
 // y-down window space. Small cases have hand-written expected pixels; random cases are checked
 // against the independent oracle in support/raster_test_support.

@@ -1,4 +1,4 @@
-// Interpolation (DESIGN.md §3): depth is z/w, linear in screen space; varyings are
+// Interpolation (docs/design.md §3): depth is z/w, linear in screen space; varyings are
 // perspective-correct ((a/w plane) / (1/w plane)); their screen-space derivatives come
 // analytically from the same planes (Fragment::gradient).
 //

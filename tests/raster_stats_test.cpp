@@ -1,4 +1,4 @@
-// DrawStats (DESIGN.md §3): degenerate input — zero area, NaN or infinite positions after
+// DrawStats (docs/design.md §3): degenerate input — zero area, NaN or infinite positions after
 // transformation — is dropped and counted, never a crash or a hang; culled, clipped and
 // rejected triangles are counted too.
 

@@ -1,4 +1,4 @@
-// Watertightness (DESIGN.md §3): triangles sharing edges never both cover a sample and never
+// Watertightness (docs/design.md §3): triangles sharing edges never both cover a sample and never
 // both miss one. Measured with the overdraw counter, culling off.
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Resource limits (issue 10, docs/robustness.md): image size and samples, the memory budget
+// Resource limits (docs/robustness.md): image size and samples, the memory budget
 // checked before allocating, extreme coordinates that must not hang, and one load per file.
 
 #include <gtest/gtest.h>

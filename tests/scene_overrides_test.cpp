@@ -1,6 +1,6 @@
-// `--set key.path=value` (issue 9 item 7): overrides change the document before validation,
-// so they are checked like the file's own values, and their messages are located at the
-// override's text.
+// `--set key.path=value` (docs/scene-format.md, "Overrides"): overrides change the document
+// before validation, so they are checked like the file's own values, and their messages are
+// located at the override's text.
 
 #include "brougham/scene/scene.hpp"
 

@@ -1,6 +1,6 @@
 // Malformed scenes, one per row, each with the exact message parse_scene_text must throw:
-// "<file>:<line>:<col>: <key>: <what>" (DESIGN §4, issues 4 and 10). The scenes are written
-// out in full so each row's line and column can be checked by eye.
+// "<file>:<line>:<col>: <key>: <what>" (docs/scene-format.md, "Errors"). The scenes are
+// written out in full so each row's line and column can be checked by eye.
 
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_parser.hpp"

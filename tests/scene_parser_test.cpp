@@ -1,6 +1,6 @@
-// What a valid scene parses to: DESIGN §4's defaults exactly, the three orientation forms,
-// the composition order of a list, paths relative to the scene, and the non-unit quaternion
-// warning (an error under --strict).
+// What a valid scene parses to: docs/scene-format.md's defaults exactly, the three orientation
+// forms, the composition order of a list, paths relative to the scene, and the non-unit
+// quaternion warning (an error under --strict).
 
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_parser.hpp"

@@ -29,8 +29,8 @@ struct BenchOptions {
     std::vector<std::string> overrides;
 };
 
-// Bytes the loaded meshes hold (each shared mesh once): the "mesh data" of issue 8's memory
-// target.
+// Bytes the loaded meshes hold (each shared mesh once): the "mesh data" of the peak-memory
+// target, peak ≤ 2 × (mesh + framebuffers) (bench/RESULTS.md).
 std::size_t mesh_bytes(const SceneAssets& assets) {
     std::set<const Mesh*> seen;
     std::size_t bytes = 0;

@@ -71,9 +71,9 @@ void check_output_is_not_an_input(const std::filesystem::path& output, const Sce
 }
 
 // Refuses an output inside a golden-image folder: goldens change only through
-// `brougham check --update` (DESIGN §6), never as a side effect of `render -o`. A folder is a
-// golden folder when it is named `golden_images` (the project's and the README's layout) or
-// holds a `.brougham-golden` marker file (for goldens kept under another name).
+// `brougham check --update` (docs/design.md §5), never as a side effect of `render -o`. A folder
+// is a golden folder when it is named `golden_images` (the project's and the README's layout)
+// or holds a `.brougham-golden` marker file (for goldens kept under another name).
 void check_output_is_not_a_golden(const std::filesystem::path& output) {
     std::error_code ec;
     const std::filesystem::path folder =

@@ -51,7 +51,7 @@ MaterialOverride read_material(const TableReader& object, const std::filesystem:
         "material", "a table { shading, color, texture, specular, shininess, wrap }");
     if (!table) return material;
     table->allow_only({"shading", "color", "texture", "specular", "shininess", "wrap"});
-    // "blinn-phong" is issue 7's spelling, "blinn_phong" the enum's: both are in use.
+    // "blinn-phong" is docs/scene-format.md's spelling, "blinn_phong" the enum's: both work.
     material.shading = table->choice<Shading>("shading", {{"unlit", Shading::unlit},
                                                           {"lambert", Shading::lambert},
                                                           {"blinn-phong", Shading::blinn_phong},

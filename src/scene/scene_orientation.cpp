@@ -44,7 +44,7 @@ Quaternion SceneReader::orientation(const toml::node& node, std::string_view key
              "expected { axis = [x, y, z], angle = degrees }, { quaternion = [w, x, y, z] } or "
              "an array of them (got " +
                  toml_type_name(node) + ")");
-    // Each step turns what came before about the world axes (DESIGN §1).
+    // Each step turns what came before about the world axes (docs/design.md §4).
     Quaternion total = Quaternion::identity();
     for (std::size_t i = 0; i < steps->size(); ++i) {
         const toml::node& step = *steps->get(i);

@@ -18,7 +18,7 @@
 #include "scene/scene_reader.hpp"
 #include "scene/toml_text_guard.hpp"
 
-// The scene format (DESIGN §4, docs/scene-format.md), section by section. Each reader checks
+// The scene format (docs/scene-format.md), section by section. Each reader checks
 // its table's keys, reads each value through SceneReader (types, finiteness, locations) and then
 // the value's own range, failing at the offending key.
 

@@ -101,7 +101,7 @@ private:
     std::mt19937 engine_;
 };
 
-inline constexpr int random_cases = 10000; // per randomized test (issue 2)
+inline constexpr int random_cases = 10000; // per randomized test
 inline constexpr float glm_tolerance = 1e-5f;
 
 } // namespace brougham::test

@@ -6,7 +6,7 @@
 // Every test is typed over `RasterizerTypes`, so each case runs on every rasterizer in that
 // list (they share draw(mesh, shader, settings, fb, stats)); a new one is one more entry.
 //
-// Window space is the contract's (DESIGN.md §1): x right, y down, pixel (i, j) covers
+// Window space is the contract's (docs/design.md §4): x right, y down, pixel (i, j) covers
 // [i, i+1) × [j, j+1) and its sample is the centre (i + 0.5, j + 0.5).
 
 #include <array>

@@ -1,11 +1,12 @@
 #pragma once
-// Mesh bounds and the `fit = true` transform, defined exactly as ../shared/tools/llvmpipe_ref
-// does (`--fit`), so renders compared against it line up.
+// Mesh bounds and the `fit = true` transform.
 //
 // Only vertices used by a triangle count. The centre c is the centre of their axis-aligned
 // bounding box (0.5 · (min + max)), the radius r the largest distance from c to one of them
 // (object-space units). fit_matrix = scale(1/r) · translate(−c): it maps the mesh into the unit
 // sphere about the origin, and is applied before the object's own transform.
+// This is the definition `--fit` has in llvmpipe_ref, the Mesa llvmpipe reference harness that
+// bench/compare_llvmpipe.py runs beside brougham, so the two renders of a mesh line up.
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>

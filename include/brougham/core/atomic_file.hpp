@@ -1,5 +1,5 @@
 #pragma once
-// Writing a file so that nobody ever sees half of it (DESIGN §5, issue 10 "safe outputs").
+// Writing a file so that nobody ever sees half of it (docs/robustness.md, "Safe outputs").
 //
 // The new content goes to a fresh temporary file in the target's own folder (same file
 // system, so the final rename is atomic), is flushed to disk (fsync), and is then renamed over

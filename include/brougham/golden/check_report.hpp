@@ -1,6 +1,6 @@
 #pragma once
 // The report of a golden check (golden_check.hpp): one self-contained HTML page for people and
-// JUnit XML for CI servers (DESIGN §6).
+// JUnit XML for CI servers (docs/design.md §5).
 //
 // The HTML page (`index.html`) needs nothing but itself: every image is embedded as a base64
 // PNG data URI, styles and the small script are inline, nothing is fetched. Scenes appear

@@ -1,6 +1,6 @@
 #pragma once
-// Golden-image checking: render scenes and compare them with their goldens (DESIGN §6, the
-// library behind `brougham check`; docs in tests/README.md).
+// Golden-image checking: render scenes and compare them with their goldens (docs/design.md §5,
+// the library behind `brougham check`; docs in tests/README.md).
 //
 // Each scene is checked at frame 0, or at each frame its `[test] frames` lists; every checked
 // frame is one *case* (a SceneCheck), drawn exactly as `brougham render --frames <frame>`
@@ -32,8 +32,8 @@
 // (so `spin.png` beside a scene checking frames 0 and 12 is an orphan, and so is `spin.5.png`).
 // A scene file that does not parse keeps every <stem> and <stem>.<digits>.
 //
-// Deterministic: the renders are bit-identical for every thread count (DESIGN §2), so the
-// verdicts and the new images do not depend on `threads`.
+// Deterministic: the renders are bit-identical for every thread count (docs/design.md §3), so
+// the verdicts and the new images do not depend on `threads`.
 
 #include <cstddef>
 #include <filesystem>

@@ -1,6 +1,6 @@
 #pragma once
-// Golden-image comparison: the decision table of `brougham compare` and `check` (DESIGN §6,
-// docs/golden-images.md).
+// Golden-image comparison: the decision table of `brougham compare` and `check` (docs/design.md
+// §5, docs/golden-images.md).
 //
 // Values are compared as the files decode them (8-bit codes as code/255, floats as they are),
 // per channel, per pixel:

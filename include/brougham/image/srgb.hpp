@@ -2,9 +2,10 @@
 // The sRGB transfer function, as 8-bit output and input see it.
 //
 // Encoding goes through a table of the 255 decision thresholds between neighbouring codes, so
-// every platform and compiler writes the same bytes (DESIGN §6: "sRGB by table"): for every
-// float x in [0, 1], encode_srgb(x) == round(255 · srgb(x)) with srgb evaluated in double and
-// halves rounding up. The table is built once per process (a function-local static const).
+// every platform and compiler writes the same bytes (a determinism rule, docs/design.md §5):
+// for every float x in [0, 1], encode_srgb(x) == round(255 · srgb(x)) with srgb evaluated in
+// double and halves rounding up. The table is built once per process (a function-local static
+// const).
 
 #include <cstddef>
 #include <cstdint>

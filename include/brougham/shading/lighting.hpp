@@ -7,7 +7,8 @@
 // - ambient: colour · intensity from every direction, summed over the scene's ambient lights;
 //   a surface reflects it by its ambient reflectance (the MTL's Ka, else its albedo). No
 //   ambient unless the scene asks for one.
-// Lambert's term is albedo · max(0, n·l) · radiance, with no 1/π (DESIGN, issue 7).
+// Lambert's term is albedo · max(0, n·l) · radiance, with no 1/π: the classic model MTL files
+// assume (tests/shading_lambert_test.cpp holds it to the analytic answer).
 // A directional light with a shadow map (`shadows = true`) has its radiance scaled by the
 // map's visibility at the point (shadow_map.hpp); other lights cost nothing for it.
 
