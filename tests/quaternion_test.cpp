@@ -1,5 +1,17 @@
 // What the tutorial gets right (its product, norm, normalization, axis/angle and composition
 // rule), and the library's correct matrix, each checked against GLM on seeded random cases.
+// The tutorial is "Using Quaternion to Perform 3D rotations" by confuted, cprogramming.com,
+// https://www.cprogramming.com/tutorial/3d/quaternions.html. Its formulas, as it prints them:
+//   q = w + xi + yj + zk, stored as (w, x, y, z); the identity is (1, 0, 0, 0);
+//   (Q1 * Q2).w = w1 w2 − x1 x2 − y1 y2 − z1 z2
+//   (Q1 * Q2).x = w1 x2 + x1 w2 + y1 z2 − z1 y2
+//   (Q1 * Q2).y = w1 y2 − x1 z2 + y1 w2 + z1 x2
+//   (Q1 * Q2).z = w1 z2 + x1 y2 − y1 x2 + z1 w2,   and Q1 * Q2 ≠ Q2 * Q1;
+//   magnitude = sqrt(w² + x² + y² + z²), and normalizing divides each component by it; to test
+//   whether that is needed, compare w² + x² + y² + z² with 1 within a tolerance (no sqrt);
+//   from a unit axis and an angle: w = cos(angle/2), (x, y, z) = axis · sin(angle/2);
+//   total = local_rotation * total ("multiplication order matters on this line").
+// Its errata are in tutorial_errata_test.cpp.
 
 #include "brougham/math/quaternion.hpp"
 

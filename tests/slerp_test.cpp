@@ -1,4 +1,5 @@
-// SLERP, which the tutorial leaves for later: shortest arc, constant speed, unit results, and a
+// SLERP, which the tutorial ("Using Quaternion to Perform 3D rotations", cprogramming.com; see
+// quaternion_test.cpp) leaves for later: shortest arc, constant speed, unit results, and a
 // normalized lerp where the angle is too small for sin θ to divide by.
 
 #include "brougham/math/quaternion.hpp"

@@ -1,5 +1,22 @@
-// What the tutorial (../shared/reference/quaternion-tutorial.md) gets wrong, each erratum shown
-// failing in the tutorial's own terms and the library's answer shown right.
+// What the tutorial gets wrong, each erratum shown failing in the tutorial's own terms and the
+// library's answer shown right. The tutorial is "Using Quaternion to Perform 3D rotations" by
+// confuted, cprogramming.com, https://www.cprogramming.com/tutorial/3d/quaternions.html
+// (docs/quaternions.md goes through it point by point). Its errata, and the tests below:
+//   - its rotation matrix, printed as
+//         | w²+x²−y²−z²   2xy−2wz       2xz+2wy     |
+//         | 2xy+2wz       w²−x²+y²−z²   2yz+2wx     |
+//         | 2xz−2wy       2yz−2wx       w²−x²−y²+z² |
+//     (with 1 − 2y² − 2z², 1 − 2x² − 2z², 1 − 2x² − 2y² on the diagonal in its unit form), has
+//     the two yz terms' signs swapped: row 2, column 3 must be 2yz − 2wx and row 3, column 2
+//     2yz + 2wx (RotationMatrixYZSigns, RotationMatrixErrorHidesWhenWXIsZero,
+//     RotationMatrixTurnsXTheWrongWay);
+//   - "i = j = k = √−1": they are three different square roots of −1, with
+//     i² = j² = k² = ijk = −1 (ImaginaryUnitsAreNotAllTheSameSquareRootOfMinusOne);
+//   - w "represents the amount of rotation": w is cos(θ/2) (WIsCosHalfAngleNotTheAngle);
+//   - a product of unit quaternions is unit, "You won't need to normalize it": true in exact
+//     arithmetic only (UnitProductsNeverNeedNormalizing); its own squared-magnitude check is the
+//     fix (SquaredMagnitudeCheckKeepsAMillionStepsAccurate).
+// SLERP, which it leaves for later, is in slerp_test.cpp.
 
 #include "brougham/math/quaternion.hpp"
 

@@ -1,7 +1,8 @@
 #pragma once
 // Helpers shared by the quaternion tests: conversion to GLM (the oracle), seeded random inputs,
 // and error measures. GLM's glm::quat stores (x, y, z, w) while brougham::Quaternion is the
-// tutorial's (w, x, y, z), so every conversion names the fields instead of relying on order.
+// tutorial's (w, x, y, z) (docs/quaternions.md), so every conversion names the fields instead of
+// relying on order.
 
 #include <algorithm>
 #include <cmath>

@@ -10,6 +10,8 @@
 // The product is not commutative.
 //
 // Layout is the tutorial's (w, x, y, z). GLM's glm::quat stores (x, y, z, w): mind the order.
+// "The tutorial" is "Using Quaternion to Perform 3D rotations" (cprogramming.com); its formulas
+// and errata are in docs/quaternions.md.
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
