@@ -2,14 +2,21 @@
 // The OpenImageIO plugin: everything brougham reads or writes through OpenImageIO lives in a
 // separate module, libbrougham_oiio.so, loaded the first time it is needed.
 //
-// Why: linking OpenImageIO pulls ~260 shared libraries into every process, and the dynamic
-// loader's relocations alone took ~175 ms before main — more than a whole 1080p render of the
-// bunny. A PNG render without textures never needs OpenImageIO, so it no longer pays for it.
+// Why: linking OpenImageIO brings its whole dependency tree (a few hundred shared libraries)
+// into every process, and the dynamic loader relocates all of it before main runs, which costs
+// more than a whole small render (bench/RESULTS.md, "Figures moved out of the code"). A PNG
+// render without textures never needs OpenImageIO, so it does not pay for it.
 //
-// The module is found through the executable's run path (the build tree, or
-// <prefix>/lib/brougham when installed); brougham_core adds that run path to everything that
-// links it. Both sides are built from this tree by the same compiler, so the table below may
-// pass C++ types and exceptions (brougham::Error) across.
+// Where the module is looked for, in this order (oiio_plugin_loader.cpp; the three paths are
+// compile definitions set in src/CMakeLists.txt):
+//   1. <exe dir>/../<libdir>/brougham — beside an installed executable, wherever the install
+//      prefix has been moved since;
+//   2. the build tree's lib/brougham, where the module is built;
+//   3. the configured install prefix's <libdir>/brougham.
+// The first one that exists and loads is used; when none does, the first call throws Error
+// naming the module and, for each path, why it was not used. Both sides are built from this
+// tree by the same compiler, so the table below may pass C++ types and exceptions
+// (brougham::Error) across.
 
 #include <cstdint>
 #include <filesystem>
@@ -58,7 +65,7 @@ struct Functions {
 // it; safe from any thread). Throws Error naming the module and the loader's reason.
 const Functions& functions();
 
-// In the module (oiio_texture_pixels.cpp, oiio_image_algorithms.cpp).
+// In the module (src/oiio_plugin/oiio_texture_pixels.cpp, oiio_image_algorithms.cpp).
 TexturePixels read_texture_pixels(const std::filesystem::path& path);
 CompareStats compare(const float* a, const float* b, int width, int height, int channels,
                      float fail, float warn);

@@ -1,7 +1,7 @@
 // PNG encoding: stb_image_write compiled into brougham (its functions static to this file)
-// with zlib's deflate in place of stb's own: stb's encoder spent ~130 ms of a 1920×1080 `render` in
-// its deflate at level 8; zlib at level 6 (libpng's default) writes the same pixels in a fraction
-// of that. The PNG is still deterministic: same zlib, same level, same bytes.
+// with zlib's deflate at level 6 (libpng's default) in place of stb's own, slower deflate
+// (bench/RESULTS.md, "Figures moved out of the code"). The PNG is deterministic: same zlib, same
+// level, same bytes.
 
 #include <cstdlib>
 #include <vector>

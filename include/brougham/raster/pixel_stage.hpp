@@ -8,7 +8,8 @@
 // shade_span_1x is the same stage for span_lanes adjacent pixels of one row at 1×: depth, the
 // depth test and the varyings are evaluated lane by lane with the very expressions of
 // shade_pixel (so each lane gets the same bits), in fixed-width loops the compiler vectorizes;
-// only the shader itself still runs one fragment at a time.
+// a shader with a span form (SpanShader) then shades the span in one call, any other shader
+// lane by lane.
 
 #include <algorithm>
 #include <bit>

@@ -15,8 +15,9 @@
 // Large draws go through these stages in batches of ranges_per_batch ranges (in order), so the
 // set-up triangles held at once stay bounded (~350 B each) whatever the mesh size.
 // The rasterizer keeps that working memory (clip vertices, set-up triangles, bins) between its
-// draws, so a frame does not fault tens of MB of fresh pages in again (on a VM a page fault costs
-// microseconds: this was most of the vertex and set-up time). One draw at a time per rasterizer.
+// draws, so a frame does not fault tens of MB of fresh pages in again: where a page fault costs
+// microseconds (a VM), the faults would outweigh the vertex and set-up stages' own work
+// (bench/RESULTS.md, "Figures moved out of the code"). One draw at a time per rasterizer.
 // The same set-up triangles reach each pixel in the same order with the same coverage masks as
 // in the reference rasterizer, and the pixel stage is shared code: hence the same bits.
 
