@@ -1,4 +1,4 @@
-// brougham_core's side of the OpenImageIO plugin (oiio_plugin/oiio_plugin.hpp): loading the
+// brougham_core's side of the OpenImageIO plugin (image/oiio_plugin.hpp): loading the
 // module on first use, and the image_io functions that forward to it.
 
 #include <dlfcn.h>

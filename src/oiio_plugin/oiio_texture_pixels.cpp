@@ -1,5 +1,5 @@
 // Reading a texture file's pixels through OpenImageIO (PNG, JPEG, TGA, EXR, …). The
-// conversion to linear texels and the mip chain are brougham_core's (texture.cpp).
+// conversion to linear texels and the mip chain are brougham_core's (assets/texture.cpp).
 
 #include <string>
 

@@ -1,4 +1,4 @@
-// The module's one exported symbol: the table of its functions (oiio_plugin.hpp). Everything
+// The module's one exported symbol: the table of its functions (image/oiio_plugin.hpp). Everything
 // else in the module is hidden, so its copies of brougham's helpers never meet the program's.
 
 #include "image/oiio_plugin.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // The triangles the rasterizers set up for a scene, for the views that draw geometry itself
-// (wireframe, tiles): the same object matrices as scene_renderer.cpp, a position-only vertex
+// (wireframe, tiles): the same object matrices as render/scene_renderer.cpp, a position-only vertex
 // stage, and the shared primitive stage (clip, snap, cull), so a view sees exactly the
 // triangles that are rasterized.
 

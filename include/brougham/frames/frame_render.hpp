@@ -6,7 +6,7 @@
 //   pose     scene_at_frame (animation.hpp): keyframes interpolated at time k / fps, a spin
 //            advanced step by step from frame 0 (total = local * total, renormalized), so the
 //            pose at k does not depend on which frames were drawn before;
-//   draw     render_view (debug_views.hpp) of the posed scene;
+//   draw     render_view (views/view.hpp) of the posed scene;
 //   resolve  resolve_framebuffer with the posed camera, then the scene's exposure and path.
 
 #include "brougham/image/image.hpp"
