@@ -99,7 +99,8 @@ def main():
         os.makedirs(golden)
         with open(os.path.join(args.source, "scenes", "showcase.toml")) as f:
             showcase = f.read()
-        # Goldens of today's renderer (independent of golden_images/), then one scene changed.
+        # Goldens made by the brougham under test (independent of golden_images/), then one
+        # scene changed.
         # "a_unchanged" sorts first by name: the report must still put the failures first.
         make_scene(args.source, showcase, os.path.join(scenes, "a_unchanged.toml"))
         make_scene(args.source, showcase, os.path.join(scenes, "recoloured_cube.toml"))
