@@ -11,7 +11,8 @@
 //                    range order (= submission order); per triangle, 8×8 blocks are rejected
 //                    or accepted whole from the edge functions at the block's corners, and only
 //                    partial blocks test sample by sample
-//   pixel stage      the reference's own shade_pixel                       (pixel_stage.hpp)
+//   pixel stage      the reference's own shade_pixel, at 1× by spans       (pixel_stage.hpp)
+//                    (shade_span_1x: the same expressions lane by lane)
 // Large draws go through these stages in batches of ranges_per_batch ranges (in order), so the
 // set-up triangles held at once stay bounded (~350 B each) whatever the mesh size.
 // The rasterizer keeps that working memory (clip vertices, set-up triangles, bins) between its
