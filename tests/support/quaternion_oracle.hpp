@@ -1,7 +1,8 @@
 #pragma once
 // Helpers shared by the quaternion tests: conversion to GLM (the oracle), seeded random inputs,
 // and error measures. GLM's glm::quat stores (x, y, z, w) while brougham::Quaternion is the
-// tutorial's (w, x, y, z), so every conversion names the fields instead of relying on order.
+// tutorial's (w, x, y, z) (docs/quaternions.md), so every conversion names the fields instead of
+// relying on order.
 
 #include <algorithm>
 #include <cmath>
@@ -101,7 +102,7 @@ private:
     std::mt19937 engine_;
 };
 
-inline constexpr int random_cases = 10000; // per randomized test (issue 2)
+inline constexpr int random_cases = 10000; // per randomized test
 inline constexpr float glm_tolerance = 1e-5f;
 
 } // namespace brougham::test
