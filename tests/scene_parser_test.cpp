@@ -37,7 +37,7 @@ void expect_same_rotation(const Quaternion& a, const Quaternion& b, float tolera
         << ", " << b.y << ", " << b.z << ")";
 }
 
-TEST(SceneParser, DefaultsAreDesignSection4s) {
+TEST(SceneParser, DefaultsAreTheDocumentedOnes) {
     const Scene scene = parse(minimal);
     EXPECT_EQ(scene.file, "scene.toml");
     EXPECT_EQ(scene.image.width, 640);
@@ -77,7 +77,7 @@ TEST(SceneParser, DefaultsAreDesignSection4s) {
     EXPECT_TRUE(scene.test.frames.empty());
 }
 
-TEST(SceneParser, ReadsDesignSection4sExample) {
+TEST(SceneParser, ReadsTheFormatsFullExample) {
     const Scene scene = parse(R"(
 [image]
 width = 960

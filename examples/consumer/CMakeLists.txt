@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(brougham_consumer LANGUAGES CXX)
 
-find_package(brougham REQUIRED)
+find_package(brougham 0.2 REQUIRED)
 
 add_executable(brougham_consumer main.cpp)
 target_link_libraries(brougham_consumer PRIVATE brougham::brougham_core)
