@@ -3,6 +3,7 @@ find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED) # the JSON that --json, --stats and bench print
 find_package(TBB REQUIRED)
 find_package(ZLIB REQUIRED) # PNG deflate (src/image/png_encoder.cpp)
 find_package(PkgConfig REQUIRED)

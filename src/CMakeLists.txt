@@ -33,7 +33,8 @@ target_compile_features(brougham_core PUBLIC cxx_std_20)
 target_compile_options(brougham_core PUBLIC -ffp-contract=off -fno-math-errno -fno-trapping-math)
 target_link_libraries(brougham_core
   PUBLIC glm::glm TBB::tbb
-  PRIVATE $<BUILD_INTERFACE:brougham_warnings> PkgConfig::STB ZLIB::ZLIB ${CMAKE_DL_LIBS})
+  PRIVATE $<BUILD_INTERFACE:brougham_warnings> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+          PkgConfig::STB ZLIB::ZLIB ${CMAKE_DL_LIBS})
 
 # The OpenImageIO plugin (src/image/oiio_plugin.hpp): a module loaded on first use, so
 # a process that never touches EXR, textures or compare never loads OpenImageIO's ~260
@@ -78,6 +79,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/brougham/core/version.hpp
 # The thin executable: argument parsing and messages only.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(brougham ${cli_sources})
-target_link_libraries(brougham PRIVATE brougham_core brougham_warnings CLI11::CLI11)
+target_link_libraries(brougham PRIVATE brougham_core brougham_warnings CLI11::CLI11
+                                       nlohmann_json::nlohmann_json)
 target_include_directories(brougham PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(brougham PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -17,7 +17,8 @@ file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
                                          ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(brougham_tests ${unit_sources})
 target_link_libraries(brougham_tests PRIVATE brougham_core brougham_warnings GTest::gtest_main
-                                             tinyobjloader::tinyobjloader PkgConfig::OIIO)
+                                             tinyobjloader::tinyobjloader PkgConfig::OIIO
+                                             nlohmann_json::nlohmann_json)
 target_include_directories(brougham_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(brougham_tests PRIVATE
   BROUGHAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

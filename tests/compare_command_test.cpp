@@ -3,10 +3,12 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <sys/wait.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "support/cli_process.hpp"
 
@@ -90,16 +92,29 @@ TEST(CompareCommand, JsonIsOneObject) {
     EXPECT_EQ(run.out.front(), '{');
     EXPECT_EQ(run.out.substr(run.out.size() - 2), "}\n");
     EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1);
-    for (const char* field :
-         {"\"verdict\": \"FAILURE\"", "\"exit_code\": 2", "\"max_pixel\": [0, 0]",
-          "\"max_channel\": \"R\"", "\"failing_pixels\": 1",
-          "\"psnr_db\": ", "\"thresholds\": {\"fail\": 0.004"})
-        EXPECT_NE(run.out.find(field), std::string::npos) << field << "\n" << run.out;
+    auto j = nlohmann::json::parse(run.out);
+    EXPECT_EQ(j["verdict"], "FAILURE");
+    EXPECT_EQ(j["exit_code"], 2);
+    EXPECT_EQ(j["max_pixel"], nlohmann::json::array({0, 0}));
+    EXPECT_EQ(j["max_channel"], "R");
+    EXPECT_EQ(j["failing_pixels"], 1);
+    EXPECT_TRUE(j["psnr_db"].is_number()) << run.out;
+    EXPECT_EQ(j["thresholds"]["fail"], 0.004);
+    // The keys in the documented order.
+    const auto ordered = nlohmann::ordered_json::parse(run.out);
+    std::vector<std::string> keys;
+    for (const auto& [key, value] : ordered.items()) keys.push_back(key);
+    EXPECT_EQ(keys, (std::vector<std::string>{"verdict", "exit_code", "width", "height", "channels",
+                                              "identical", "mean_error", "rms_error", "psnr_db",
+                                              "max_error", "max_pixel", "max_channel",
+                                              "failing_pixels", "failing_percent", "warning_pixels",
+                                              "pixels", "thresholds"}));
 
     const ProcessResult same = run_brougham(dir, "compare --json " + quoted(dir.path / "ref.exr") +
                                                      " " + quoted(dir.path / "ref.exr"));
-    EXPECT_NE(same.out.find("\"identical\": true"), std::string::npos) << same.out;
-    EXPECT_NE(same.out.find("\"psnr_db\": null"), std::string::npos) << same.out; // +inf
+    auto identical = nlohmann::json::parse(same.out);
+    EXPECT_EQ(identical["identical"], true) << same.out;
+    EXPECT_TRUE(identical["psnr_db"].is_null()) << same.out; // +inf
 }
 
 TEST(CompareCommand, DiffIsWrittenAndItsFailureIsAFileError) {

@@ -1,6 +1,7 @@
 // `brougham render` as a process: outputs, frames, shards, resume, errors and exit codes.
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "support/cli_process.hpp"
 
@@ -114,9 +115,14 @@ TEST(RenderCommand, StatsIsOneJsonLineNamingTheRasterizer) {
         const ProcessResult run =
             run_brougham(dir, "render cube.toml --stats --rasterizer " + rasterizer);
         ASSERT_EQ(run.exit_code, 0) << run.err;
-        EXPECT_EQ(run.out.find("{\"rasterizer\": \"" + rasterizer + "\""), 0u) << run.out;
         EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1);
-        EXPECT_NE(run.out.find("\"triangles_in\": 12"), std::string::npos) << run.out;
+        auto j = nlohmann::ordered_json::parse(run.out);
+        EXPECT_EQ(j.begin().key(), "rasterizer") << run.out;
+        EXPECT_EQ(j["rasterizer"], rasterizer);
+        EXPECT_EQ(j["triangles_in"], 12);
+        for (const char* stage : {"draw", "parse_load", "resolve", "total", "write", "binning",
+                                  "clip_setup", "raster", "shadow", "vertex"})
+            EXPECT_TRUE(j["ms"][stage].is_number()) << stage << "\n" << run.out;
     }
 }
 

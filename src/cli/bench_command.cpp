@@ -5,7 +5,8 @@
 #include <iostream>
 #include <map>
 #include <set>
-#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "brougham/assets/mesh_cache.hpp"
 #include "brougham/frames/frame_benchmark.hpp"
@@ -65,30 +66,32 @@ int run_bench(const BenchOptions& options) {
                             : rasterizer_thread_count(options.threads);
 
     const raster::DrawStats& s = result.last_stats;
-    std::ostringstream out;
-    out << "{\"scene\": \"" << options.scene.generic_string() << "\", \"rasterizer\": \""
-        << (options.rasterizer == RasterizerKind::tiled ? "tiled" : "reference")
-        << "\", \"ms_median\": " << median_ms(result.frames, &FrameTiming::total)
-        << ", \"ms_min\": " << min_ms(result.frames, &FrameTiming::total)
-        << ", \"repeat\": " << result.frames.size() << ", \"triangles\": " << s.triangles_in
-        << ", \"threads\": " << threads << ", \"width\": " << scene.image.width
-        << ", \"height\": " << scene.image.height << ", \"samples\": " << scene.image.samples
-        << ", \"fragments\": " << s.fragments << ", \"culled\": " << s.culled
-        << ", \"mesh_bytes\": " << mesh_bytes(assets) << ", \"framebuffer_bytes\": "
-        << Framebuffer::byte_count(scene.image.width, scene.image.height, scene.image.samples)
-        << ", \"stages_ms_median\": {";
+    nlohmann::ordered_json j;
+    j["scene"] = options.scene.generic_string();
+    j["rasterizer"] = options.rasterizer == RasterizerKind::tiled ? "tiled" : "reference";
+    j["ms_median"] = median_ms(result.frames, &FrameTiming::total);
+    j["ms_min"] = min_ms(result.frames, &FrameTiming::total);
+    j["repeat"] = result.frames.size();
+    j["triangles"] = s.triangles_in;
+    j["threads"] = threads;
+    j["width"] = scene.image.width;
+    j["height"] = scene.image.height;
+    j["samples"] = scene.image.samples;
+    j["fragments"] = s.fragments;
+    j["culled"] = s.culled;
+    j["mesh_bytes"] = mesh_bytes(assets);
+    j["framebuffer_bytes"] =
+        Framebuffer::byte_count(scene.image.width, scene.image.height, scene.image.samples);
     const std::pair<const char*, double FrameTiming::*> stages[] = {
         {"clear", &FrameTiming::clear},           {"vertex", &FrameTiming::vertex},
         {"clip_setup", &FrameTiming::clip_setup}, {"binning", &FrameTiming::binning},
         {"raster", &FrameTiming::raster},         {"shadow", &FrameTiming::shadow},
         {"resolve", &FrameTiming::resolve}};
-    bool first = true;
-    for (const auto& [name, member] : stages) {
-        out << (first ? "" : ", ") << '"' << name << "\": " << median_ms(result.frames, member);
-        first = false;
-    }
-    out << "}}";
-    std::cout << out.str() << std::endl;
+    nlohmann::ordered_json& medians = j["stages_ms_median"];
+    for (const auto& [name, member] : stages) medians[name] = median_ms(result.frames, member);
+    // A path that is not UTF-8 is replaced in the output, never thrown.
+    std::cout << j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+              << std::endl;
     return 0;
 }
 

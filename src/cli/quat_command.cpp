@@ -13,6 +13,7 @@
 
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
 
 #include "brougham/core/diagnostics.hpp"
 #include "brougham/math/euler.hpp"
@@ -125,20 +126,24 @@ std::string fixed(float v) {
     return buffer;
 }
 
-// Shortest text that reads back as the same float, for --json.
-std::string exact(float v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.9g", v == 0 ? 0.0f : v);
-    return buffer;
+// The float as the double its shortest round-trip decimal names, so the JSON prints that
+// decimal ("0.5", "0.7071068"), which reads back as the same float; -0 prints as 0.
+double exact(float v) {
+    char text[32];
+    const auto end = std::to_chars(text, text + sizeof text, v == 0 ? 0.0f : v).ptr;
+    double value = 0;
+    std::from_chars(text, end, value);
+    return value;
 }
 
-std::string json_row(float a, float b, float c) {
-    return "[" + exact(a) + ", " + exact(b) + ", " + exact(c) + "]";
+nlohmann::ordered_json json_row(float a, float b, float c) {
+    return {exact(a), exact(b), exact(c)};
 }
 
-std::string json_matrix(const glm::mat3& m) {
-    return "[" + json_row(m[0][0], m[1][0], m[2][0]) + ", " + json_row(m[0][1], m[1][1], m[2][1]) +
-           ", " + json_row(m[0][2], m[1][2], m[2][2]) + "]";
+// Row by row, as printed (m is column-major).
+nlohmann::ordered_json json_matrix(const glm::mat3& m) {
+    return {json_row(m[0][0], m[1][0], m[2][0]), json_row(m[0][1], m[1][1], m[2][1]),
+            json_row(m[0][2], m[1][2], m[2][2])};
 }
 
 // One printed matrix row; `mark` flags entries (by column) with '*'.
@@ -155,14 +160,16 @@ std::string text_row(const glm::mat3& m, int row, const bool mark[3]) {
 void print_json(const QuatOptions& o, const Quaternion& q) {
     const glm::mat3 m = q.to_mat3();
     const glm::vec3 axis = q.axis();
-    std::cout << "{\"quaternion\": [" << exact(q.w) << ", " << exact(q.x) << ", " << exact(q.y)
-              << ", " << exact(q.z) << "], \"matrix\": " << json_matrix(m)
-              << ", \"axis\": " << json_row(axis.x, axis.y, axis.z)
-              << ", \"angle_deg\": " << exact(q.angle() * degrees_per_radian);
-    if (o.tutorial)
-        std::cout << ", \"tutorial_matrix\": " << json_matrix(tutorial_matrix(m))
-                  << ", \"tutorial_wrong_entries\": [[2, 3], [3, 2]]";
-    std::cout << "}\n";
+    nlohmann::ordered_json j;
+    j["quaternion"] = {exact(q.w), exact(q.x), exact(q.y), exact(q.z)};
+    j["matrix"] = json_matrix(m);
+    j["axis"] = json_row(axis.x, axis.y, axis.z);
+    j["angle_deg"] = exact(q.angle() * degrees_per_radian);
+    if (o.tutorial) {
+        j["tutorial_matrix"] = json_matrix(tutorial_matrix(m));
+        j["tutorial_wrong_entries"] = {{2, 3}, {3, 2}}; // 1-based (row, column)
+    }
+    std::cout << j.dump() << '\n';
 }
 
 void print_text(const QuatOptions& o, const Quaternion& q) {

@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include "brougham/assets/mesh_cache.hpp"
@@ -89,29 +89,30 @@ void check_output_is_not_a_golden(const std::filesystem::path& output) {
 void print_stats_json(const RenderOptions& options, const Scene& scene, int threads,
                       const raster::DrawStats& s, std::size_t nan_components,
                       const std::map<std::string, double>& ms) {
-    std::ostringstream out;
-    out << "{\"rasterizer\": \""
-        << (options.rasterizer == RasterizerKind::tiled ? "tiled" : "reference")
-        << "\", \"threads\": " << threads << ", \"width\": " << scene.image.width
-        << ", \"height\": " << scene.image.height << ", \"samples\": " << scene.image.samples
-        << ", \"objects\": " << scene.objects.size() << ", \"triangles_in\": " << s.triangles_in
-        << ", \"culled\": " << s.culled << ", \"clipped\": " << s.clipped
-        << ", \"rejected\": " << s.rejected << ", \"dropped_degenerate\": " << s.degenerate
-        << ", \"dropped_nonfinite\": " << s.nonfinite << ", \"fragments\": " << s.fragments
-        << ", \"nan_components\": " << nan_components << ", \"ms\": {";
-    const std::map<std::string, double> stages{{"vertex", s.ms_vertex},
-                                               {"clip_setup", s.ms_clip_setup},
-                                               {"binning", s.ms_binning},
-                                               {"raster", s.ms_raster},
-                                               {"shadow", s.ms_shadow}};
-    bool first = true;
-    for (const auto* table : {&ms, &stages})
-        for (const auto& [name, value] : *table) {
-            out << (first ? "" : ", ") << '"' << name << "\": " << value;
-            first = false;
-        }
-    out << "}}";
-    std::cout << out.str() << std::endl;
+    nlohmann::ordered_json j;
+    j["rasterizer"] = options.rasterizer == RasterizerKind::tiled ? "tiled" : "reference";
+    j["threads"] = threads;
+    j["width"] = scene.image.width;
+    j["height"] = scene.image.height;
+    j["samples"] = scene.image.samples;
+    j["objects"] = scene.objects.size();
+    j["triangles_in"] = s.triangles_in;
+    j["culled"] = s.culled;
+    j["clipped"] = s.clipped;
+    j["rejected"] = s.rejected;
+    j["dropped_degenerate"] = s.degenerate;
+    j["dropped_nonfinite"] = s.nonfinite;
+    j["fragments"] = s.fragments;
+    j["nan_components"] = nan_components;
+    nlohmann::ordered_json& stages = j["ms"];
+    for (const auto& [name, value] : ms) stages[name] = value;
+    const std::map<std::string, double> draw_stages{{"vertex", s.ms_vertex},
+                                                    {"clip_setup", s.ms_clip_setup},
+                                                    {"binning", s.ms_binning},
+                                                    {"raster", s.ms_raster},
+                                                    {"shadow", s.ms_shadow}};
+    for (const auto& [name, value] : draw_stages) stages[name] = value;
+    std::cout << j.dump() << std::endl;
 }
 
 // Set by SIGINT: the frame loop stops after the frame being written, so every frame on disk

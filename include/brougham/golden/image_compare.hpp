@@ -74,8 +74,7 @@ CompareResult compare_files(const std::filesystem::path& new_path,
                             const std::filesystem::path& reference_path,
                             const CompareThresholds& thresholds = {});
 
-// The result as one JSON object (non-finite numbers as null), for `compare --json` and the
-// `check` report.
+// The result as one JSON object on one line (non-finite numbers as null), for `compare --json`.
 std::string to_json(const CompareResult& result, const CompareThresholds& thresholds);
 
 struct HeatmapOptions {
