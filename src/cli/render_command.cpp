@@ -1,6 +1,5 @@
 // `brougham render SCENE.toml [-o OUT] ...`: parse, load, draw, resolve, write.
 
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +12,7 @@
 #include <unistd.h>
 
 #include "brougham/assets/mesh_cache.hpp"
+#include "brougham/core/stopwatch.hpp"
 #include "brougham/frames/frame_render.hpp"
 #include "brougham/frames/frame_sequence.hpp"
 #include "brougham/image/image_io.hpp"
@@ -47,11 +47,6 @@ struct RenderOptions {
 
 void flush_warnings(Diagnostics& diagnostics) {
     for (const std::string& w : diagnostics.take_warnings()) print_warning(w);
-}
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-        .count();
 }
 
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
@@ -224,19 +219,15 @@ FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan,
             progress.update(++result.done);
             continue;
         }
-        auto phase = std::chrono::steady_clock::now();
+        Stopwatch phase;
         const Scene posed = draw_frame(options.view, scene, assets, renderer, frame, fb, stats);
-        ms["draw"] += ms_since(phase);
-
-        phase = std::chrono::steady_clock::now();
+        ms["draw"] += phase.lap_ms();
         resolve_frame(fb, posed, image, settings.threads);
-        ms["resolve"] += ms_since(phase);
-
-        phase = std::chrono::steady_clock::now();
+        ms["resolve"] += phase.lap_ms();
         const WriteSummary frame_written =
             write_view(options.view, posed, assets, fb, image, output);
         result.written.nan_components += frame_written.nan_components;
-        ms["write"] += ms_since(phase);
+        ms["write"] += phase.lap_ms();
         progress.update(++result.done);
     }
     std::signal(SIGINT, previous_handler);
@@ -244,7 +235,7 @@ FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan,
 }
 
 int run_render(const RenderOptions& options) {
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch start;
     std::map<std::string, double> ms;
     Diagnostics diagnostics(options.strict);
 
@@ -262,11 +253,11 @@ int run_render(const RenderOptions& options) {
     const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
     check_view_attributes(options.view, scene, assets, diagnostics);
     flush_warnings(diagnostics);
-    ms["parse_load"] = ms_since(start);
+    ms["parse_load"] = start.elapsed_ms();
 
     raster::DrawStats stats;
     const FramesWritten result = render_frames(options, plan, scene, assets, stats, ms);
-    ms["total"] = ms_since(start);
+    ms["total"] = start.elapsed_ms();
     if (options.stats) {
         const int threads = options.rasterizer == RasterizerKind::reference
                                 ? 1

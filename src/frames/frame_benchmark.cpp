@@ -1,8 +1,8 @@
 #include "brougham/frames/frame_benchmark.hpp"
 
 #include <algorithm>
-#include <chrono>
 
+#include "brougham/core/stopwatch.hpp"
 #include "brougham/raster/framebuffer.hpp"
 #include "brougham/raster/resolve.hpp"
 
@@ -10,23 +10,19 @@ namespace brougham {
 
 namespace {
 
-double ms_between(std::chrono::steady_clock::time_point a,
-                  std::chrono::steady_clock::time_point b) {
-    return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
 FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets,
                            const SceneRenderer& renderer, Framebuffer& fb, Image& image,
                            raster::DrawStats& stats) {
     const RenderSettings& settings = renderer.settings();
     stats = raster::DrawStats{};
-    const auto start = std::chrono::steady_clock::now();
+    Stopwatch frame, phase;
     renderer.render(scene, assets, fb, stats);
-    const auto drawn = std::chrono::steady_clock::now();
+    const double draw = phase.lap_ms();
     // The resolve runs on the rasterizer's threads, into the Image of the previous frame.
     const int threads = settings.rasterizer == RasterizerKind::reference ? 1 : settings.threads;
     resolve_framebuffer(fb, scene.camera, image, threads);
-    const auto resolved = std::chrono::steady_clock::now();
+    const double resolve = phase.lap_ms();
+    const double total = frame.elapsed_ms();
 
     FrameTiming t;
     t.vertex = stats.ms_vertex;
@@ -34,10 +30,9 @@ FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets,
     t.binning = stats.ms_binning;
     t.raster = stats.ms_raster;
     t.shadow = stats.ms_shadow;
-    const double draw = ms_between(start, drawn);
     t.clear = std::max(0.0, draw - (t.vertex + t.clip_setup + t.binning + t.raster + t.shadow));
-    t.resolve = ms_between(drawn, resolved);
-    t.total = ms_between(start, resolved);
+    t.resolve = resolve;
+    t.total = total;
     // Keep the resolved image observable so the resolve cannot be optimized away.
     if (image.width != fb.width()) t.total = -1;
     return t;

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -16,6 +15,7 @@
 #include "brougham/assets/mesh_cache.hpp"
 #include "brougham/core/atomic_file.hpp"
 #include "brougham/core/diagnostics.hpp"
+#include "brougham/core/stopwatch.hpp"
 #include "brougham/frames/frame_render.hpp"
 #include "brougham/image/image_io.hpp"
 #include "brougham/render/scene_renderer.hpp"
@@ -215,16 +215,12 @@ void check_frame(const FrameContext& c, const SceneAssets& assets, const std::st
     for (GoldenComparison& g : comparisons) check.comparisons.push_back(std::move(g));
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // Appends the scene's cases to run.scenes: one per checked frame, or one FILE ERROR named
 // after the stem when the scene cannot be parsed or loaded. A frame that cannot be rendered
 // is that frame's FILE ERROR; the other frames are still checked.
 void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options, MeshCache& cache,
                  const fs::path& scratch, GoldenCheckRun& run) {
-    auto start = std::chrono::steady_clock::now();
+    Stopwatch case_time;
     SceneCheck first;
     first.scene_file = scene_file;
     first.stem = scene_file.stem().string();
@@ -254,14 +250,13 @@ void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options, 
                 check.verdict = Verdict::file_error;
                 check.error = e.what();
             }
-            check.seconds = seconds_since(start);
-            start = std::chrono::steady_clock::now();
+            check.seconds = case_time.lap_ms() / 1000.0;
             run.scenes.push_back(std::move(check));
         }
     } catch (const std::exception& e) {
         first.verdict = Verdict::file_error;
         first.error = e.what();
-        first.seconds = seconds_since(start);
+        first.seconds = case_time.elapsed_seconds();
         run.scenes.push_back(std::move(first));
     }
 }

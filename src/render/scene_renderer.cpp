@@ -8,8 +8,8 @@
 #include <glm/matrix.hpp>
 
 #include "brougham/assets/mesh_bounds.hpp"
+#include "brougham/core/stopwatch.hpp"
 #include "brougham/math/transform.hpp"
-#include "brougham/raster/detail/stage_timer.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"
 #include "brougham/raster/tiled_rasterizer.hpp"
 #include "brougham/shading/blinn_phong_shader.hpp"
@@ -163,7 +163,7 @@ void draw_objects(const Rasterizer& rasterizer, const Scene& scene, const SceneA
     const glm::vec3 camera_position = scene.camera.position;
 
     // The shadow pass, before any object is shaded (the normals view lights nothing).
-    raster::StageTimer shadow_timer;
+    Stopwatch shadow_timer;
     const std::vector<std::unique_ptr<ShadowMap>> shadow_maps =
         settings.shading == ShadingOverride::none
             ? draw_shadow_maps(rasterizer, scene, assets, lights)

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "brougham/assets/mesh.hpp"
-#include "brougham/raster/detail/stage_timer.hpp"
+#include "brougham/core/stopwatch.hpp"
 #include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/draw_stats.hpp"
 #include "brougham/raster/framebuffer.hpp"
@@ -40,7 +40,7 @@ public:
     template <Shader S>
     void draw(const Mesh& mesh, const S& shader, const DrawSettings& settings, Framebuffer& fb,
               DrawStats& stats) const {
-        StageTimer timer;
+        Stopwatch timer;
         std::vector<ClipVertexOf<S>> vertices(mesh.vertex_count());
         run_vertex_stage(shader, mesh, 0, mesh.vertex_count(), vertices.data());
         stats.ms_vertex += timer.lap_ms();
@@ -51,7 +51,7 @@ public:
         const auto [first, last] = settings.triangles_of(mesh.triangle_count());
         run_primitive_stage(vertices.data(), mesh.indices.data(), first, last, viewport, settings,
                             varyings_read_by(shader), stats, [&](const auto& tri) {
-                                StageTimer raster_timer;
+                                Stopwatch raster_timer;
                                 rasterize(shader, tri, settings, target, stats);
                                 ms_raster += raster_timer.lap_ms();
                             });

@@ -34,8 +34,8 @@
 #include <tbb/task_arena.h>
 
 #include "brougham/assets/mesh.hpp"
+#include "brougham/core/stopwatch.hpp"
 #include "brougham/raster/detail/block_coverage.hpp"
-#include "brougham/raster/detail/stage_timer.hpp"
 #include "brougham/raster/detail/tile_bins.hpp"
 #include "brougham/raster/detail/tile_grid.hpp"
 #include "brougham/raster/draw_call.hpp"
@@ -98,7 +98,7 @@ private:
     template <Shader S, int N>
     void draw_in_arena(const Mesh& mesh, const S& shader, const DrawSettings& settings,
                        Framebuffer& fb, DrawStats& stats) const {
-        StageTimer timer;
+        Stopwatch timer;
         DrawMemory<N>& memory = memory_for<N>();
         const std::size_t vertex_count = mesh.vertex_count();
         std::vector<ClipVertex<N>>& vertices = memory.vertices; // every slot is written below
