@@ -152,7 +152,7 @@ TEST(ShadowMapScene, ShadowIsAmbientOnlyAndTheLitFloorIsExactlyUnshadowed) {
 
 // The shadow map on its own: drawn like the frame's shadow pass, looked up directly.
 template <class Rasterizer>
-ShadowMap draw_map(const Rasterizer& rasterizer, const FloorAndBox& s) {
+ShadowMap draw_map(Rasterizer&& rasterizer, const FloorAndBox& s) {
     std::vector<glm::vec3> corners;
     for (std::size_t i = 0; i < s.scene.objects.size(); ++i) {
         const MeshBounds b = mesh_bounds(*s.assets.objects[i].mesh);

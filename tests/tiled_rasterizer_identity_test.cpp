@@ -135,7 +135,7 @@ RandomScene make_scene(std::uint32_t seed) {
 }
 
 template <class Rasterizer>
-Framebuffer draw(const Rasterizer& rasterizer, const RandomScene& s) {
+Framebuffer draw(Rasterizer&& rasterizer, const RandomScene& s) {
     Framebuffer fb(s.width, s.height, s.samples);
     fb.clear({0.1f, 0.2f, 0.3f, 1.0f});
     raster::DrawStats stats;
@@ -154,7 +154,7 @@ Framebuffer draw(const Rasterizer& rasterizer, const RandomScene& s) {
 
 TEST(TiledRasterizerIdentity, MatchesReferenceBitForBitOnRandomScenes) {
     const raster::ReferenceRasterizer reference;
-    const raster::TiledRasterizer tiled(2);
+    raster::TiledRasterizer tiled(2);
     for (std::uint32_t seed = 1; seed <= 240; ++seed) {
         const RandomScene scene = make_scene(seed);
         const Framebuffer expected = draw(reference, scene);
@@ -240,9 +240,8 @@ TEST(TiledRasterizerIdentity, SameBitsForAnyThreadCount) {
 // The shadow pass and the shadowed frame of a random scene under a light from `direction`:
 // the map drawn by `rasterizer` over the mesh's world bounds, then Lambert with it.
 template <class Rasterizer>
-std::pair<Framebuffer, std::vector<float>> draw_shadowed(const Rasterizer& rasterizer,
-                                                         const RandomScene& s, glm::vec3 direction,
-                                                         int map_size) {
+std::pair<Framebuffer, std::vector<float>>
+draw_shadowed(Rasterizer&& rasterizer, const RandomScene& s, glm::vec3 direction, int map_size) {
     const MeshBounds b = mesh_bounds(s.mesh);
     std::vector<glm::vec3> corners;
     for (int c = 0; c < 8; ++c)

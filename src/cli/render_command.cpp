@@ -192,7 +192,7 @@ int run_render(const RenderOptions& options) {
     RenderSettings settings;
     settings.rasterizer = options.rasterizer;
     settings.threads = options.threads;
-    const SceneRenderer renderer(settings); // its threads and working memory serve every frame
+    SceneRenderer renderer(settings); // its threads and working memory serve every frame
     Framebuffer fb = make_framebuffer(scene);
     raster::DrawStats stats;
     Image image; // reused by every frame

@@ -15,9 +15,8 @@ double ms_between(std::chrono::steady_clock::time_point a,
     return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets,
-                           const SceneRenderer& renderer, Framebuffer& fb, Image& image,
-                           raster::DrawStats& stats) {
+FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets, SceneRenderer& renderer,
+                           Framebuffer& fb, Image& image, raster::DrawStats& stats) {
     const RenderSettings& settings = renderer.settings();
     stats = raster::DrawStats{};
     const auto start = std::chrono::steady_clock::now();
@@ -50,7 +49,7 @@ FrameBenchmarkResult run_frame_benchmark(const Scene& scene, const SceneAssets& 
     FrameBenchmarkResult result;
     // The framebuffer, the image and the renderer's working memory are kept across frames, as a
     // renderer writing a sequence would keep them.
-    const SceneRenderer renderer(settings);
+    SceneRenderer renderer(settings);
     Framebuffer fb = make_framebuffer(scene);
     Image image;
     time_one_frame(scene, assets, renderer, fb, image, result.last_stats); // warm-up

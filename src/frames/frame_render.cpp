@@ -5,9 +5,8 @@
 
 namespace brougham {
 
-Scene draw_frame(View view, const Scene& scene, const SceneAssets& assets,
-                 const SceneRenderer& renderer, int frame, Framebuffer& fb,
-                 raster::DrawStats& stats) {
+Scene draw_frame(View view, const Scene& scene, const SceneAssets& assets, SceneRenderer& renderer,
+                 int frame, Framebuffer& fb, raster::DrawStats& stats) {
     Scene posed = scene_at_frame(scene, frame);
     render_view(view, posed, assets, renderer, fb, stats);
     return posed;
@@ -16,7 +15,8 @@ Scene draw_frame(View view, const Scene& scene, const SceneAssets& assets,
 Scene draw_frame(View view, const Scene& scene, const SceneAssets& assets,
                  const RenderSettings& settings, int frame, Framebuffer& fb,
                  raster::DrawStats& stats) {
-    return draw_frame(view, scene, assets, SceneRenderer(settings), frame, fb, stats);
+    SceneRenderer renderer(settings);
+    return draw_frame(view, scene, assets, renderer, frame, fb, stats);
 }
 
 void resolve_frame(const Framebuffer& fb, const Scene& posed, Image& image, int threads) {

@@ -55,7 +55,7 @@ struct ObjectDraw {
 
 // One material range with the shader its material asks for (or the normals view).
 template <class Rasterizer>
-void draw_range(const Rasterizer& rasterizer, const Mesh& mesh, const ResolvedMaterial& material,
+void draw_range(Rasterizer& rasterizer, const Mesh& mesh, const ResolvedMaterial& material,
                 const LightUniforms& lights, const ObjectDraw& d, ShadingOverride view,
                 Framebuffer& fb, raster::DrawStats& stats) {
     const SurfaceMaps maps = surface_maps(material);
@@ -116,8 +116,8 @@ std::vector<glm::vec3> caster_corners(const Scene& scene, const SceneAssets& ass
 // The depth pass of one light: every object, whole and with its own cull mode, through the
 // frame's rasterizer into a 1-sample depth buffer seen from the light.
 template <class Rasterizer>
-ShadowMap draw_shadow_map(const Rasterizer& rasterizer, const Scene& scene,
-                          const SceneAssets& assets, const ShadowCamera& camera) {
+ShadowMap draw_shadow_map(Rasterizer& rasterizer, const Scene& scene, const SceneAssets& assets,
+                          const ShadowCamera& camera) {
     Framebuffer depth(camera.size, camera.size, 1); // constructed cleared: depth 1
     raster::DrawStats stats;                        // the frame's counts leave the pass out
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -133,9 +133,9 @@ ShadowMap draw_shadow_map(const Rasterizer& rasterizer, const Scene& scene,
 // A shadow map for each directional light with `shadows = true`, its pointer set in `lights`.
 // The maps are owned by the returned vector (pointers stay valid: one allocation each).
 template <class Rasterizer>
-std::vector<std::unique_ptr<ShadowMap>>
-draw_shadow_maps(const Rasterizer& rasterizer, const Scene& scene, const SceneAssets& assets,
-                 LightUniforms& lights) {
+std::vector<std::unique_ptr<ShadowMap>> draw_shadow_maps(Rasterizer& rasterizer, const Scene& scene,
+                                                         const SceneAssets& assets,
+                                                         LightUniforms& lights) {
     std::vector<std::unique_ptr<ShadowMap>> maps;
     std::vector<glm::vec3> corners;
     std::size_t directional = 0; // index into lights.directional (scene order)
@@ -155,7 +155,7 @@ draw_shadow_maps(const Rasterizer& rasterizer, const Scene& scene, const SceneAs
 }
 
 template <class Rasterizer>
-void draw_objects(const Rasterizer& rasterizer, const Scene& scene, const SceneAssets& assets,
+void draw_objects(Rasterizer& rasterizer, const Scene& scene, const SceneAssets& assets,
                   const RenderSettings& settings, Framebuffer& fb, raster::DrawStats& stats) {
     const float aspect = float(fb.width()) / float(fb.height());
     const glm::mat4 clip_from_world = scene.camera.clip_from_world(aspect);
@@ -229,14 +229,16 @@ SceneRenderer::SceneRenderer(SceneRenderer&&) noexcept = default;
 SceneRenderer& SceneRenderer::operator=(SceneRenderer&&) noexcept = default;
 
 void SceneRenderer::render(const Scene& scene, const SceneAssets& assets, Framebuffer& fb,
-                           raster::DrawStats& stats, ShadingOverride shading) const {
+                           raster::DrawStats& stats, ShadingOverride shading) {
     RenderSettings settings = settings_;
     settings.shading = shading;
     fb.clear(glm::vec4(scene.image.background, 1.0f), settings.threads);
-    if (tiled_)
+    if (tiled_) {
         draw_objects(*tiled_, scene, assets, settings, fb, stats);
-    else
-        draw_objects(raster::ReferenceRasterizer{}, scene, assets, settings, fb, stats);
+        return;
+    }
+    const raster::ReferenceRasterizer reference; // stateless
+    draw_objects(reference, scene, assets, settings, fb, stats);
 }
 
 void render_scene(const Scene& scene, const SceneAssets& assets, const RenderSettings& settings,

@@ -28,7 +28,7 @@ namespace {
 
 // Every object through one view shader (whole meshes: materials play no part).
 template <class Rasterizer>
-void draw_with_view_shader(const Rasterizer& rasterizer, View view, const Scene& scene,
+void draw_with_view_shader(Rasterizer& rasterizer, View view, const Scene& scene,
                            const SceneAssets& assets, Framebuffer& fb, raster::DrawStats& stats) {
     const glm::mat4 clip_from_world =
         scene.camera.clip_from_world(float(fb.width()) / float(fb.height()));
@@ -68,8 +68,8 @@ WriteSummary write_raw(const ViewImage& view, Image image, const std::filesystem
 
 } // namespace
 
-void render_view(View view, const Scene& scene, const SceneAssets& assets,
-                 const SceneRenderer& renderer, Framebuffer& fb, raster::DrawStats& stats) {
+void render_view(View view, const Scene& scene, const SceneAssets& assets, SceneRenderer& renderer,
+                 Framebuffer& fb, raster::DrawStats& stats) {
     if (view != View::uv && view != View::barycentric) {
         renderer.render(scene, assets, fb, stats,
                         view == View::normals ? ShadingOverride::normals
@@ -77,15 +77,18 @@ void render_view(View view, const Scene& scene, const SceneAssets& assets,
         return;
     }
     fb.clear(glm::vec4(scene.image.background, 1.0f));
-    if (const raster::TiledRasterizer* tiled = renderer.tiled_rasterizer())
+    if (raster::TiledRasterizer* tiled = renderer.tiled_rasterizer()) {
         draw_with_view_shader(*tiled, view, scene, assets, fb, stats);
-    else
-        draw_with_view_shader(raster::ReferenceRasterizer{}, view, scene, assets, fb, stats);
+        return;
+    }
+    const raster::ReferenceRasterizer reference; // stateless
+    draw_with_view_shader(reference, view, scene, assets, fb, stats);
 }
 
 void render_view(View view, const Scene& scene, const SceneAssets& assets,
                  const RenderSettings& settings, Framebuffer& fb, raster::DrawStats& stats) {
-    render_view(view, scene, assets, SceneRenderer(settings), fb, stats);
+    SceneRenderer renderer(settings);
+    render_view(view, scene, assets, renderer, fb, stats);
 }
 
 WriteSummary write_view(View view, const Scene& scene, const SceneAssets& assets,

@@ -23,9 +23,8 @@ namespace brougham {
 // and draws `view` of it into `fb`; stats accumulate into `stats`. Returns the posed scene,
 // which resolve_frame and write_view take.
 // A sequence passes one renderer for all its frames.
-Scene draw_frame(View view, const Scene& scene, const SceneAssets& assets,
-                 const SceneRenderer& renderer, int frame, Framebuffer& fb,
-                 raster::DrawStats& stats);
+Scene draw_frame(View view, const Scene& scene, const SceneAssets& assets, SceneRenderer& renderer,
+                 int frame, Framebuffer& fb, raster::DrawStats& stats);
 Scene draw_frame(View view, const Scene& scene, const SceneAssets& assets,
                  const RenderSettings& settings, int frame, Framebuffer& fb,
                  raster::DrawStats& stats);

@@ -62,7 +62,7 @@ public:
 
     template <Shader S>
     void draw(const Mesh& mesh, const S& shader, const DrawSettings& settings, Framebuffer& fb,
-              DrawStats& stats) const {
+              DrawStats& stats) {
         constexpr int N = varying_count<typename S::Varyings>;
         arena_.execute([&] { draw_in_arena<S, N>(mesh, shader, settings, fb, stats); });
     }
@@ -87,7 +87,7 @@ private:
     };
 
     template <int N>
-    DrawMemory<N>& memory_for() const {
+    DrawMemory<N>& memory_for() {
         std::unique_ptr<AnyDrawMemory>& slot = memory_[N];
         if (!slot) slot = std::make_unique<DrawMemory<N>>();
         return static_cast<DrawMemory<N>&>(*slot);
@@ -95,7 +95,7 @@ private:
 
     template <Shader S, int N>
     void draw_in_arena(const Mesh& mesh, const S& shader, const DrawSettings& settings,
-                       Framebuffer& fb, DrawStats& stats) const {
+                       Framebuffer& fb, DrawStats& stats) {
         StageTimer timer;
         DrawMemory<N>& memory = memory_for<N>();
         const std::size_t vertex_count = mesh.vertex_count();
@@ -292,8 +292,8 @@ private:
         return mask;
     }
 
-    mutable tbb::task_arena arena_;
-    mutable std::array<std::unique_ptr<AnyDrawMemory>, 33> memory_; // by varying count (≤ 32)
+    tbb::task_arena arena_;
+    std::array<std::unique_ptr<AnyDrawMemory>, 33> memory_; // by varying count (≤ 32)
 };
 
 } // namespace brougham::raster

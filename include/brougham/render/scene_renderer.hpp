@@ -58,16 +58,16 @@ public:
     const RenderSettings& settings() const { return settings_; }
     // The tiled rasterizer it keeps, for draws with other shaders (the uv and barycentric
     // views); null when the settings ask for the reference rasterizer.
-    const raster::TiledRasterizer* tiled_rasterizer() const { return tiled_.get(); }
+    raster::TiledRasterizer* tiled_rasterizer() { return tiled_.get(); }
 
     // Clears `fb` to the scene's background and draws every object, shaded as `shading` says
     // (by default as the settings say). Stats accumulate into `stats`.
     void render(const Scene& scene, const SceneAssets& assets, Framebuffer& fb,
-                raster::DrawStats& stats) const {
+                raster::DrawStats& stats) {
         render(scene, assets, fb, stats, settings_.shading);
     }
     void render(const Scene& scene, const SceneAssets& assets, Framebuffer& fb,
-                raster::DrawStats& stats, ShadingOverride shading) const;
+                raster::DrawStats& stats, ShadingOverride shading);
 
 private:
     RenderSettings settings_;

@@ -46,8 +46,8 @@ void check_view_attributes(View view, const Scene& scene, const SceneAssets& ass
 
 // Clears `fb` and draws what `view` needs: the scene's materials, or the normals, uv or
 // barycentric shader on every object. A sequence passes one renderer for all its frames.
-void render_view(View view, const Scene& scene, const SceneAssets& assets,
-                 const SceneRenderer& renderer, Framebuffer& fb, raster::DrawStats& stats);
+void render_view(View view, const Scene& scene, const SceneAssets& assets, SceneRenderer& renderer,
+                 Framebuffer& fb, raster::DrawStats& stats);
 void render_view(View view, const Scene& scene, const SceneAssets& assets,
                  const RenderSettings& settings, Framebuffer& fb, raster::DrawStats& stats);
 
