@@ -34,6 +34,14 @@ bool same_bits(const Framebuffer& a, const Framebuffer& b) {
            a.object_ids() == b.object_ids();
 }
 
+// A shader reads a Fragment's varyings, position, front_facing and gradient(); the planes and
+// 1/w that gradient() reads are set by the rasterizer alone (raster::detail::FragmentFactory).
+template <class F>
+concept ExposesRasterizerFields = (requires(const F& f) { f.varying_planes_; }) ||
+                                  (requires(const F& f) { f.inv_w_plane_; }) ||
+                                  (requires(const F& f) { f.inv_w_; });
+static_assert(!ExposesRasterizerFields<raster::Fragment<toon::ToonShader::Varyings>>);
+
 const glm::mat4 view = glm::lookAt(glm::vec3(0.6f, 0.8f, 3.0f), glm::vec3(0), glm::vec3(0, 1, 0));
 const glm::mat4 projection = glm::perspective(glm::radians(40.0f), 1.5f, 0.1f, 20.0f);
 

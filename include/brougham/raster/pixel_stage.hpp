@@ -44,16 +44,13 @@ float depth_at(const SetupTriangle<N>& tri, float x, float y) {
 // evaluated, since a branch per component costs more than the division.
 template <class V, int N>
 Fragment<V> interpolate_fragment(const SetupTriangle<N>& tri, float x, float y) {
-    Fragment<V> f;
-    f.position = {x, y};
-    f.front_facing = tri.front_facing;
     const float dx = x - tri.reference_x(), dy = y - tri.reference_y();
-    f.inv_w_ = tri.inv_w.at_offset(dx, dy);
-    f.inv_w_plane_ = &tri.inv_w;
-    f.varying_planes_ = tri.varyings.data();
+    const float inv_w = tri.inv_w.at_offset(dx, dy);
+    Fragment<V> f = detail::FragmentFactory::make<V>({x, y}, tri.front_facing, tri.varyings.data(),
+                                                     &tri.inv_w, inv_w);
     if constexpr (N > 0) {
         float values[N];
-        for (int k = 0; k < N; ++k) values[k] = tri.varyings[k].at_offset(dx, dy) / f.inv_w_;
+        for (int k = 0; k < N; ++k) values[k] = tri.varyings[k].at_offset(dx, dy) / inv_w;
         std::memcpy(&f.varyings, values, sizeof values);
     }
     return f;

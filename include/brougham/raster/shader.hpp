@@ -46,6 +46,10 @@ struct ShadedVertex {
 template <class V>
 inline constexpr int varying_count = std::is_empty_v<V> ? 0 : int(sizeof(V) / sizeof(float));
 
+namespace detail {
+struct FragmentFactory;
+}
+
 // A fragment: the varyings interpolated perspective-correctly at the shading point (the pixel
 // centre), with analytic screen-space derivatives on demand.
 template <class V>
@@ -62,12 +66,13 @@ struct Fragment {
         return {(p.a - u * inv_w_plane_->a) / inv_w_, (p.b - u * inv_w_plane_->b) / inv_w_};
     }
 
-    // Set by the rasterizer.
+private:
+    // What gradient() reads, set only by the rasterizer (detail::FragmentFactory).
+    friend struct detail::FragmentFactory;
     const Plane* varying_planes_ = nullptr;
     const Plane* inv_w_plane_ = nullptr;
     float inv_w_ = 1;
 
-private:
     float component_value(int component) const {
         float v;
         std::memcpy(&v, reinterpret_cast<const char*>(&varyings) + sizeof(float) * component,
@@ -75,6 +80,27 @@ private:
         return v;
     }
 };
+
+namespace detail {
+
+// The rasterizer's side of Fragment (interpolate_fragment in pixel_stage.hpp,
+// FragmentSpan::fragment): a fragment at `position` whose gradient() reads the triangle's
+// varying/w planes, its 1/w plane and 1/w at that point. The caller fills in the varyings.
+struct FragmentFactory {
+    template <class V>
+    static Fragment<V> make(glm::vec2 position, bool front_facing, const Plane* varying_planes,
+                            const Plane* inv_w_plane, float inv_w) {
+        Fragment<V> f;
+        f.position = position;
+        f.front_facing = front_facing;
+        f.varying_planes_ = varying_planes;
+        f.inv_w_plane_ = inv_w_plane;
+        f.inv_w_ = inv_w;
+        return f;
+    }
+};
+
+} // namespace detail
 
 // Lanes per span. 4 = one SSE register (the x86-64 baseline this builds for): wider spans
 // waste more lanes on the small triangles of real meshes and buy nothing on SSE.
@@ -99,12 +125,8 @@ struct FragmentSpan {
 
     // Lane i as the one-fragment shader sees it: the same values, so the same bits.
     Fragment<V> fragment(int i) const {
-        Fragment<V> f;
-        f.position = {x[i], y};
-        f.front_facing = front_facing;
-        f.inv_w_ = inv_w[i];
-        f.inv_w_plane_ = inv_w_plane;
-        f.varying_planes_ = varying_planes;
+        Fragment<V> f = detail::FragmentFactory::make<V>({x[i], y}, front_facing, varying_planes,
+                                                         inv_w_plane, inv_w[i]);
         if constexpr (components > 0) {
             float lane[components];
             for (int k = 0; k < components; ++k) lane[k] = varyings[k][i];
