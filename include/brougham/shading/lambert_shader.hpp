@@ -65,7 +65,9 @@ struct LambertShader {
             return;
         }
         const auto& v = s.varyings;
-        constexpr int P = 0, Nrm = 3, C = 8; // float indices of world_position, normal, colour
+        // Float indices of world_position, normal and colour in Varyings (lit_varyings.hpp).
+        constexpr int P = surface_world_position_component, Nrm = surface_normal_component,
+                      C = surface_color_component;
         // facing_normal: normal / length(normal), zero stays zero, flipped for a back face.
         float nx[W], ny[W], nz[W];
         for (int i = 0; i < W; ++i) {

@@ -20,8 +20,15 @@ struct SurfaceVaryings {
     glm::vec2 uv;
     glm::vec3 color; // the vertex colour (white when the mesh has none)
 };
-// Float index of `uv` in SurfaceVaryings, for Fragment::gradient.
+// Float index of each member in SurfaceVaryings: the first float of its component in
+// Fragment::gradient, FragmentSpan::varyings and a raster::VaryingMask.
+inline constexpr int surface_world_position_component =
+    int(offsetof(SurfaceVaryings, world_position) / sizeof(float));
+inline constexpr int surface_normal_component =
+    int(offsetof(SurfaceVaryings, normal) / sizeof(float));
 inline constexpr int surface_uv_component = int(offsetof(SurfaceVaryings, uv) / sizeof(float));
+inline constexpr int surface_color_component =
+    int(offsetof(SurfaceVaryings, color) / sizeof(float));
 
 // The components `floats` floats long from float index `first`, as a raster::VaryingMask.
 constexpr raster::VaryingMask varying_components(int first, int floats) {
@@ -29,12 +36,12 @@ constexpr raster::VaryingMask varying_components(int first, int floats) {
 }
 // SurfaceVaryings' members as masks, for the shaders' varyings_read().
 inline constexpr raster::VaryingMask surface_world_position_read =
-    varying_components(int(offsetof(SurfaceVaryings, world_position) / sizeof(float)), 3);
+    varying_components(surface_world_position_component, 3);
 inline constexpr raster::VaryingMask surface_normal_read =
-    varying_components(int(offsetof(SurfaceVaryings, normal) / sizeof(float)), 3);
+    varying_components(surface_normal_component, 3);
 inline constexpr raster::VaryingMask surface_uv_read = varying_components(surface_uv_component, 2);
 inline constexpr raster::VaryingMask surface_color_read =
-    varying_components(int(offsetof(SurfaceVaryings, color) / sizeof(float)), 3);
+    varying_components(surface_color_component, 3);
 
 inline raster::ShadedVertex<SurfaceVaryings>
 shade_surface_vertex(const raster::VertexAttributes& in, const glm::mat4& clip_from_object,
