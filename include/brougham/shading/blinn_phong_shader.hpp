@@ -18,8 +18,8 @@
 
 #include "brougham/raster/shader.hpp"
 #include "brougham/shading/lighting.hpp"
-#include "brougham/shading/lit_varyings.hpp"
 #include "brougham/shading/surface.hpp"
+#include "brougham/shading/surface_varyings.hpp"
 
 namespace brougham {
 

@@ -17,8 +17,8 @@
 
 #include "brougham/raster/shader.hpp"
 #include "brougham/shading/lighting.hpp"
-#include "brougham/shading/lit_varyings.hpp"
 #include "brougham/shading/surface.hpp"
+#include "brougham/shading/surface_varyings.hpp"
 
 namespace brougham {
 
@@ -65,7 +65,7 @@ struct LambertShader {
             return;
         }
         const auto& v = s.varyings;
-        // Float indices of world_position, normal and colour in Varyings (lit_varyings.hpp).
+        // Float indices of world_position, normal and colour in Varyings (surface_varyings.hpp).
         constexpr int P = surface_world_position_component, Nrm = surface_normal_component,
                       C = surface_color_component;
         // facing_normal: normal / length(normal), zero stays zero, flipped for a back face.

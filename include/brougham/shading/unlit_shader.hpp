@@ -7,8 +7,8 @@
 #include <glm/mat4x4.hpp>
 
 #include "brougham/raster/shader.hpp"
-#include "brougham/shading/lit_varyings.hpp"
 #include "brougham/shading/surface.hpp"
+#include "brougham/shading/surface_varyings.hpp"
 
 namespace brougham {
 
