@@ -211,7 +211,6 @@ private:
             return;
         }
         const std::uint32_t all_samples = (1u << target.samples) - 1;
-        const auto pattern = sample_pattern(target.samples);
         for (int by = y_lo; by <= y_hi; by += block_size) {
             const int by1 = std::min(by + block_size - 1, y_hi);
             for (int bx = x_lo; bx <= x_hi; bx += block_size) {
@@ -221,14 +220,9 @@ private:
                 if (coverage == BlockCoverage::none) continue;
                 for (int y = by; y <= by1; ++y)
                     for (int x = bx; x <= bx1; ++x) {
-                        std::uint32_t mask = all_samples;
-                        if (coverage == BlockCoverage::partial) {
-                            mask = 0;
-                            for (int s = 0; s < target.samples; ++s)
-                                if (tri.covers(std::int64_t(x) * subpixel_scale + pattern[s].x,
-                                               std::int64_t(y) * subpixel_scale + pattern[s].y))
-                                    mask |= 1u << s;
-                        }
+                        const std::uint32_t mask = coverage == BlockCoverage::full
+                                                       ? all_samples
+                                                       : coverage_mask(tri, x, y, target.samples);
                         if (mask) shade_pixel(shader, tri, x, y, mask, settings, target, fragments);
                     }
             }

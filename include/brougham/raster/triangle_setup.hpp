@@ -24,6 +24,7 @@
 #include "brougham/raster/edge_function.hpp"
 #include "brougham/raster/fixed_point.hpp"
 #include "brougham/raster/plane.hpp"
+#include "brougham/raster/sample_pattern.hpp"
 #include "brougham/raster/shader.hpp"
 
 namespace brougham::raster {
@@ -52,6 +53,21 @@ struct SetupTriangle {
         return edges[0].inside(px, py) && edges[1].inside(px, py) && edges[2].inside(px, py);
     }
 };
+
+// Bit s set when sample s of pixel (x, y) is inside the triangle. Sample positions are
+// integers in sub-pixel units, so this test is exact: the pixel centre is x·256 + 128. Both
+// rasterizers test samples with this (the tiled one for its partial blocks at 4×).
+template <int N>
+std::uint32_t coverage_mask(const SetupTriangle<N>& tri, int x, int y, int samples) {
+    std::uint32_t mask = 0;
+    const auto pattern = sample_pattern(samples);
+    for (int s = 0; s < samples; ++s) {
+        const std::int64_t px = std::int64_t(x) * subpixel_scale + pattern[s].x;
+        const std::int64_t py = std::int64_t(y) * subpixel_scale + pattern[s].y;
+        if (tri.covers(px, py)) mask |= 1u << s;
+    }
+    return mask;
+}
 
 namespace detail {
 
