@@ -201,7 +201,7 @@ FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan,
     RenderSettings settings;
     settings.rasterizer = options.rasterizer;
     settings.threads = options.threads;
-    const SceneRenderer renderer(settings); // its threads and working memory serve every frame
+    SceneRenderer renderer(settings); // its threads and working memory serve every frame
     Framebuffer fb = make_framebuffer(scene);
     Image image; // reused by every frame
     FramesWritten result;

@@ -10,9 +10,8 @@ namespace brougham {
 
 namespace {
 
-FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets,
-                           const SceneRenderer& renderer, Framebuffer& fb, Image& image,
-                           raster::DrawStats& stats) {
+FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets, SceneRenderer& renderer,
+                           Framebuffer& fb, Image& image, raster::DrawStats& stats) {
     const RenderSettings& settings = renderer.settings();
     stats = raster::DrawStats{};
     Stopwatch frame, phase;
@@ -45,7 +44,7 @@ FrameBenchmarkResult run_frame_benchmark(const Scene& scene, const SceneAssets& 
     FrameBenchmarkResult result;
     // The framebuffer, the image and the renderer's working memory are kept across frames, as a
     // renderer writing a sequence would keep them.
-    const SceneRenderer renderer(settings);
+    SceneRenderer renderer(settings);
     Framebuffer fb = make_framebuffer(scene);
     Image image;
     time_one_frame(scene, assets, renderer, fb, image, result.last_stats); // warm-up

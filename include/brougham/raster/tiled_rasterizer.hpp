@@ -64,7 +64,7 @@ public:
 
     template <Shader S>
     void draw(const Mesh& mesh, const S& shader, const DrawSettings& settings, Framebuffer& fb,
-              DrawStats& stats) const {
+              DrawStats& stats) {
         constexpr int N = varying_count<typename S::Varyings>;
         arena_.execute([&] { draw_in_arena<S, N>(mesh, shader, settings, fb, stats); });
     }
@@ -89,7 +89,7 @@ private:
     };
 
     template <int N>
-    DrawMemory<N>& memory_for() const {
+    DrawMemory<N>& memory_for() {
         std::unique_ptr<AnyDrawMemory>& slot = memory_[N];
         if (!slot) slot = std::make_unique<DrawMemory<N>>();
         return static_cast<DrawMemory<N>&>(*slot);
@@ -97,7 +97,7 @@ private:
 
     template <Shader S, int N>
     void draw_in_arena(const Mesh& mesh, const S& shader, const DrawSettings& settings,
-                       Framebuffer& fb, DrawStats& stats) const {
+                       Framebuffer& fb, DrawStats& stats) {
         Stopwatch timer;
         DrawMemory<N>& memory = memory_for<N>();
         const std::size_t vertex_count = mesh.vertex_count();
@@ -213,7 +213,6 @@ private:
             return;
         }
         const std::uint32_t all_samples = (1u << target.samples) - 1;
-        const auto pattern = sample_pattern(target.samples);
         for (int by = y_lo; by <= y_hi; by += block_size) {
             const int by1 = std::min(by + block_size - 1, y_hi);
             for (int bx = x_lo; bx <= x_hi; bx += block_size) {
@@ -223,14 +222,9 @@ private:
                 if (coverage == BlockCoverage::none) continue;
                 for (int y = by; y <= by1; ++y)
                     for (int x = bx; x <= bx1; ++x) {
-                        std::uint32_t mask = all_samples;
-                        if (coverage == BlockCoverage::partial) {
-                            mask = 0;
-                            for (int s = 0; s < target.samples; ++s)
-                                if (tri.covers(std::int64_t(x) * subpixel_scale + pattern[s].x,
-                                               std::int64_t(y) * subpixel_scale + pattern[s].y))
-                                    mask |= 1u << s;
-                        }
+                        const std::uint32_t mask = coverage == BlockCoverage::full
+                                                       ? all_samples
+                                                       : coverage_mask(tri, x, y, target.samples);
                         if (mask) shade_pixel(shader, tri, x, y, mask, settings, target, fragments);
                     }
             }
@@ -294,8 +288,8 @@ private:
         return mask;
     }
 
-    mutable tbb::task_arena arena_;
-    mutable std::array<std::unique_ptr<AnyDrawMemory>, 33> memory_; // by varying count (≤ 32)
+    tbb::task_arena arena_;
+    std::array<std::unique_ptr<AnyDrawMemory>, 33> memory_; // by varying count (≤ 32)
 };
 
 } // namespace brougham::raster
