@@ -88,15 +88,15 @@ std::string golden_display_png(const FloatImage& golden, const fs::path& golden_
     return file_bytes(scratch_png);
 }
 
-// The frame as `brougham render --frames <frame>` draws it (frame_render.hpp).
-Image render_frame(const Scene& scene, const SceneAssets& assets, int frame, int threads) {
-    RenderSettings settings;
-    settings.threads = threads;
+// The frame as `brougham render --frames <frame>` draws it (frame_render.hpp), with the
+// scene's one renderer.
+Image render_frame(const Scene& scene, const SceneAssets& assets, SceneRenderer& renderer,
+                   int frame) {
     Framebuffer fb = make_framebuffer(scene);
     raster::DrawStats stats;
-    const Scene posed = draw_frame(View::shaded, scene, assets, settings, frame, fb, stats);
+    const Scene posed = draw_frame(View::shaded, scene, assets, renderer, frame, fb, stats);
     Image image;
-    resolve_frame(fb, posed, image, threads);
+    resolve_frame(fb, posed, image, renderer.settings().threads);
     return image;
 }
 
@@ -106,6 +106,7 @@ struct FrameContext {
     const CompareThresholds& thresholds;
     const fs::path& scratch;
     GoldenCheckRun& run;
+    SceneRenderer& renderer; // one for all the scene's frames, as `render --frames` keeps
 };
 
 // Compares one golden (present or missing) with the render already written to `new_path`.
@@ -190,7 +191,7 @@ void update_report_files(const fs::path& report, const std::string& base,
 
 void check_frame(const FrameContext& c, const SceneAssets& assets, const std::string& stem,
                  int frame, SceneCheck& check) {
-    const Image image = render_frame(c.scene, assets, frame, c.options.threads);
+    const Image image = render_frame(c.scene, assets, c.renderer, frame);
     check.width = image.width;
     check.height = image.height;
     const std::string base = golden_base_name(c.scene, stem, frame);
@@ -233,7 +234,10 @@ void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options, 
             scene.test.fail || scene.test.fail_percent || scene.test.hard_fail || scene.test.warn;
         const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
         first.warnings = diagnostics.warnings();
-        const FrameContext context{scene, options, first.thresholds, scratch, run};
+        RenderSettings settings;
+        settings.threads = options.threads;
+        SceneRenderer renderer(settings);
+        const FrameContext context{scene, options, first.thresholds, scratch, run, renderer};
         bool is_first = true;
         for (int frame : checked_frames(scene)) {
             SceneCheck check = first;
