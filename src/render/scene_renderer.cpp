@@ -12,6 +12,7 @@
 #include "brougham/math/transform.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"
 #include "brougham/raster/tiled_rasterizer.hpp"
+#include "brougham/render/rasterizer_choice.hpp"
 #include "brougham/shading/blinn_phong_shader.hpp"
 #include "brougham/shading/depth_shader.hpp"
 #include "brougham/shading/lambert_shader.hpp"
@@ -83,16 +84,6 @@ void draw_range(Rasterizer& rasterizer, const Mesh& mesh, const ResolvedMaterial
                         d.settings, fb, stats);
         break;
     }
-}
-
-// Object i's cull mode, winding and id, drawing every triangle.
-raster::DrawSettings draw_settings_of(const SceneObject& object, const glm::mat4& world_from_object,
-                                      std::size_t i) {
-    raster::DrawSettings settings;
-    settings.cull = face_cull_of(object.cull);
-    settings.mirrored = glm::determinant(glm::mat3(world_from_object)) < 0;
-    settings.object_id = std::uint32_t(i + 1);
-    return settings;
 }
 
 // The world-space corners of every object's mesh bounds: what shadow cameras are fitted to.
@@ -198,6 +189,15 @@ void draw_objects(Rasterizer& rasterizer, const Scene& scene, const SceneAssets&
 
 } // namespace
 
+raster::DrawSettings draw_settings_of(const SceneObject& object, const glm::mat4& world_from_object,
+                                      std::size_t index) {
+    raster::DrawSettings settings;
+    settings.cull = face_cull_of(object.cull);
+    settings.mirrored = glm::determinant(glm::mat3(world_from_object)) < 0;
+    settings.object_id = std::uint32_t(index + 1);
+    return settings;
+}
+
 raster::FaceCull face_cull_of(CullMode mode) {
     switch (mode) {
     case CullMode::back:
@@ -233,12 +233,9 @@ void SceneRenderer::render(const Scene& scene, const SceneAssets& assets, Frameb
     RenderSettings settings = settings_;
     settings.shading = shading;
     fb.clear(glm::vec4(scene.image.background, 1.0f), settings.threads);
-    if (tiled_) {
-        draw_objects(*tiled_, scene, assets, settings, fb, stats);
-        return;
-    }
-    const raster::ReferenceRasterizer reference; // stateless
-    draw_objects(reference, scene, assets, settings, fb, stats);
+    with_chosen_rasterizer(*this, [&](auto& rasterizer) {
+        draw_objects(rasterizer, scene, assets, settings, fb, stats);
+    });
 }
 
 void render_scene(const Scene& scene, const SceneAssets& assets, const RenderSettings& settings,

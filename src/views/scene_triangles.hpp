@@ -4,8 +4,6 @@
 // stage, and the shared primitive stage (clip, snap, cull), so a view sees exactly the
 // triangles that are rasterized.
 
-#include <glm/matrix.hpp>
-
 #include "brougham/raster/primitive_stage.hpp"
 #include "brougham/raster/vertex_stage.hpp"
 #include "brougham/render/scene_renderer.hpp"
@@ -38,9 +36,8 @@ void for_each_setup_triangle(const Scene& scene, const SceneAssets& assets, int 
         const PositionShader shader{clip_from_world * world_from_object};
         std::vector<raster::ClipVertexOf<PositionShader>> vertices(mesh.vertex_count());
         raster::run_vertex_stage(shader, mesh, 0, mesh.vertex_count(), vertices.data());
-        raster::DrawSettings settings;
-        settings.cull = face_cull_of(scene.objects[i].cull);
-        settings.mirrored = glm::determinant(glm::mat3(world_from_object)) < 0;
+        const raster::DrawSettings settings =
+            draw_settings_of(scene.objects[i], world_from_object, i);
         raster::DrawStats stats;
         raster::run_primitive_stage(vertices.data(), mesh.indices.data(), 0, mesh.triangle_count(),
                                     viewport, settings, raster::varyings_read_by(shader), stats,

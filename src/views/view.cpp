@@ -2,10 +2,7 @@
 
 #include <cmath>
 
-#include <glm/matrix.hpp>
-
-#include "brougham/raster/reference_rasterizer.hpp"
-#include "brougham/raster/tiled_rasterizer.hpp"
+#include "brougham/render/rasterizer_choice.hpp"
 #include "brougham/shading/barycentric_view_shader.hpp"
 #include "brougham/shading/uv_view_shader.hpp"
 #include "brougham/views/depth_view.hpp"
@@ -36,10 +33,8 @@ void draw_with_view_shader(Rasterizer& rasterizer, View view, const Scene& scene
         const Mesh& mesh = *assets.objects[i].mesh;
         const glm::mat4 world_from_object =
             world_from_object_of(scene.objects[i], assets.objects[i]);
-        raster::DrawSettings settings;
-        settings.cull = face_cull_of(scene.objects[i].cull);
-        settings.mirrored = glm::determinant(glm::mat3(world_from_object)) < 0;
-        settings.object_id = std::uint32_t(i + 1);
+        const raster::DrawSettings settings =
+            draw_settings_of(scene.objects[i], world_from_object, i);
         const glm::mat4 clip_from_object = clip_from_world * world_from_object;
         if (view == View::uv)
             rasterizer.draw(mesh, UvViewShader{clip_from_object}, settings, fb, stats);
@@ -77,12 +72,9 @@ void render_view(View view, const Scene& scene, const SceneAssets& assets, Scene
         return;
     }
     fb.clear(glm::vec4(scene.image.background, 1.0f));
-    if (raster::TiledRasterizer* tiled = renderer.tiled_rasterizer()) {
-        draw_with_view_shader(*tiled, view, scene, assets, fb, stats);
-        return;
-    }
-    const raster::ReferenceRasterizer reference; // stateless
-    draw_with_view_shader(reference, view, scene, assets, fb, stats);
+    with_chosen_rasterizer(renderer, [&](auto& rasterizer) {
+        draw_with_view_shader(rasterizer, view, scene, assets, fb, stats);
+    });
 }
 
 void render_view(View view, const Scene& scene, const SceneAssets& assets,

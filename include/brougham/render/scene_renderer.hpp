@@ -29,6 +29,12 @@ struct RenderSettings {
 // The rasterizer's cull mode for a scene object's `cull`.
 raster::FaceCull face_cull_of(CullMode mode);
 
+// What a draw of scene object number `index` asks of the rasterizer, whatever its shader: the
+// object's cull mode, whether world_from_object mirrors (det < 0, so front faces wind the
+// other way), its object id (index + 1; 0 means nothing drawn) and every triangle.
+raster::DrawSettings draw_settings_of(const SceneObject& object, const glm::mat4& world_from_object,
+                                      std::size_t index);
+
 // A loaded object's world_from_object: its transform times the mesh's fit matrix.
 inline glm::mat4 world_from_object_of(const SceneObject& object, const ObjectAssets& loaded) {
     return object.transform.world_from_object() * loaded.object_from_mesh;

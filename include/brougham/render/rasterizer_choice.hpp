@@ -1,0 +1,25 @@
+#pragma once
+// The one place that turns a renderer's RasterizerKind into a rasterizer to draw with.
+//
+// Draws are templates over the shader (raster/shader.hpp), so they cannot go through a virtual
+// rasterizer; instead the caller passes a generic callable, instantiated once for each kind.
+
+#include "brougham/raster/reference_rasterizer.hpp"
+#include "brougham/raster/tiled_rasterizer.hpp"
+#include "brougham/render/scene_renderer.hpp"
+
+namespace brougham {
+
+// Calls draw(rasterizer) with the rasterizer `renderer`'s settings chose: the tiled one it
+// keeps (its threads and working memory), or the stateless reference rasterizer.
+template <class Draw>
+void with_chosen_rasterizer(SceneRenderer& renderer, Draw&& draw) {
+    if (raster::TiledRasterizer* tiled = renderer.tiled_rasterizer()) {
+        draw(*tiled);
+        return;
+    }
+    const raster::ReferenceRasterizer reference;
+    draw(reference);
+}
+
+} // namespace brougham
