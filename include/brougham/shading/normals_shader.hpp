@@ -3,6 +3,7 @@
 // It keeps the material's cut-out (surface.hpp's alpha test) so holes stay holes, but ignores
 // its colours.
 
+#include <cstddef>
 #include <optional>
 
 #include <glm/mat3x3.hpp>
@@ -19,7 +20,9 @@ struct NormalsShader {
         glm::vec3 normal; // world space, not unit length
         glm::vec2 uv;
     };
-    static constexpr int normal_component = 0, uv_component = 3; // float indices in Varyings
+    // Float indices of the members in Varyings.
+    static constexpr int normal_component = int(offsetof(Varyings, normal) / sizeof(float));
+    static constexpr int uv_component = int(offsetof(Varyings, uv) / sizeof(float));
     glm::mat4 clip_from_object{1.0f};
     glm::mat3 normal_matrix{1.0f};
     SurfaceMaps maps{};

@@ -2,6 +2,7 @@
 // Unlit: the material colour times the vertex colour (times the colour texture), no lighting.
 // Maps and alpha test as in surface.hpp.
 
+#include <cstddef>
 #include <optional>
 
 #include <glm/mat4x4.hpp>
@@ -17,7 +18,9 @@ struct UnlitShader {
         glm::vec3 color;
         glm::vec2 uv;
     };
-    static constexpr int color_component = 0, uv_component = 3; // float indices in Varyings
+    // Float indices of the members in Varyings.
+    static constexpr int color_component = int(offsetof(Varyings, color) / sizeof(float));
+    static constexpr int uv_component = int(offsetof(Varyings, uv) / sizeof(float));
     glm::mat4 clip_from_object{1.0f};
     glm::vec3 color{1, 1, 1}; // linear RGB
     SurfaceMaps maps{};
