@@ -56,9 +56,10 @@ TEST(MemoryBudget, RenderBeyondTheBudgetIsAClearErrorBeforeAllocating) {
     const ProcessResult run = run_brougham(dir, "render huge.toml -o out.png", "timeout 20");
     EXPECT_EQ(run.exit_code, 1) << run.err;
     // The scene is named as given on the command line; 16384² pixels × (4 × 24 + 4 + 24) bytes
-    // = 31.0 GiB.
-    EXPECT_EQ(run.err, "brougham: error: huge.toml: the render needs about 31.0 GiB (framebuffer "
-                       "16384x16384 at 4 sample(s): 31.0 GiB, meshes: 0.0 GiB), more than "
+    // = 31.0 GiB, and the tiled rasterizer's frame arena, 64 MiB.
+    EXPECT_EQ(run.err, "brougham: error: huge.toml: the render needs about 31.1 GiB (framebuffer "
+                       "16384x16384 at 4 sample(s): 31.0 GiB, meshes: 0.0 GiB, frame arena: "
+                       "0.1 GiB), more than "
                        "brougham's 8.0 GiB budget; lower [image] width/height or samples, or use "
                        "smaller meshes\n");
     EXPECT_FALSE(fs::exists(dir.path / "out.png"));

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -202,8 +203,15 @@ FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan,
     settings.rasterizer = options.rasterizer;
     settings.threads = options.threads;
     SceneRenderer renderer(settings); // its threads and working memory serve every frame
-    Framebuffer fb = make_framebuffer(scene);
-    Image image; // reused by every frame
+    // Only the buffers the view and the format need, reused by every frame: a PNG of the
+    // image is resolved straight into its bytes.
+    const ViewNeeds needs = view_needs(options.view, image_format_of(plan.first_output));
+    std::optional<Framebuffer> fb;
+    if (needs.framebuffer) fb.emplace(make_framebuffer(scene));
+    Image image;
+    Rgb8Image rgb8;
+    const FrameBuffers buffers{fb ? &*fb : nullptr, needs.image ? &image : nullptr,
+                               needs.rgb8 ? &rgb8 : nullptr};
     FramesWritten result;
     ms["draw"] = ms["resolve"] = ms["write"] = 0;
 
@@ -220,12 +228,14 @@ FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan,
             continue;
         }
         Stopwatch phase;
-        const Scene posed = draw_frame(options.view, scene, assets, renderer, frame, fb, stats);
-        ms["draw"] += phase.lap_ms();
-        resolve_frame(fb, posed, image, settings.threads);
-        ms["resolve"] += phase.lap_ms();
-        const WriteSummary frame_written =
-            write_view(options.view, posed, assets, fb, image, output);
+        const double resolved_before = stats.ms_resolve;
+        const Scene posed =
+            draw_frame(options.view, scene, assets, renderer, frame, buffers, stats);
+        // The tiles resolve as they are drawn: the draw's time less the resolve's share.
+        const double resolve = stats.ms_resolve - resolved_before;
+        ms["draw"] += phase.lap_ms() - resolve;
+        ms["resolve"] += resolve;
+        const WriteSummary frame_written = write_view(options.view, posed, assets, buffers, output);
         result.written.nan_components += frame_written.nan_components;
         ms["write"] += phase.lap_ms();
         progress.update(++result.done);

@@ -3,24 +3,16 @@
 #include <algorithm>
 
 #include "brougham/core/stopwatch.hpp"
-#include "brougham/raster/framebuffer.hpp"
-#include "brougham/raster/resolve.hpp"
 
 namespace brougham {
 
 namespace {
 
 FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets, SceneRenderer& renderer,
-                           Framebuffer& fb, Image& image, raster::DrawStats& stats) {
-    const RenderSettings& settings = renderer.settings();
+                           Rgb8Image& bytes, raster::DrawStats& stats) {
     stats = raster::DrawStats{};
-    Stopwatch frame, phase;
-    renderer.render(scene, assets, fb, stats);
-    const double draw = phase.lap_ms();
-    // The resolve runs on the rasterizer's threads, into the Image of the previous frame.
-    const int threads = settings.rasterizer == RasterizerKind::reference ? 1 : settings.threads;
-    resolve_framebuffer(fb, scene.camera, image, threads);
-    const double resolve = phase.lap_ms();
+    Stopwatch frame;
+    renderer.render(scene, assets, FrameBuffers{nullptr, nullptr, &bytes}, stats);
     const double total = frame.elapsed_ms();
 
     FrameTiming t;
@@ -29,11 +21,12 @@ FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets, SceneR
     t.binning = stats.ms_binning;
     t.raster = stats.ms_raster;
     t.shadow = stats.ms_shadow;
-    t.clear = std::max(0.0, draw - (t.vertex + t.clip_setup + t.binning + t.raster + t.shadow));
-    t.resolve = resolve;
+    t.resolve = stats.ms_resolve;
+    t.clear = std::max(
+        0.0, total - (t.vertex + t.clip_setup + t.binning + t.raster + t.shadow + t.resolve));
     t.total = total;
-    // Keep the resolved image observable so the resolve cannot be optimized away.
-    if (image.width != fb.width()) t.total = -1;
+    // Keep the resolved bytes observable so the resolve cannot be optimized away.
+    if (bytes.width != scene.image.width) t.total = -1;
     return t;
 }
 
@@ -42,16 +35,14 @@ FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets, SceneR
 FrameBenchmarkResult run_frame_benchmark(const Scene& scene, const SceneAssets& assets,
                                          const RenderSettings& settings, int repeat) {
     FrameBenchmarkResult result;
-    // The framebuffer, the image and the renderer's working memory are kept across frames, as a
-    // renderer writing a sequence would keep them.
+    // The bytes and the renderer's working memory are kept across frames, as a renderer
+    // writing a sequence would keep them.
     SceneRenderer renderer(settings);
-    Framebuffer fb = make_framebuffer(scene);
-    Image image;
-    time_one_frame(scene, assets, renderer, fb, image, result.last_stats); // warm-up
+    Rgb8Image bytes;
+    time_one_frame(scene, assets, renderer, bytes, result.last_stats); // warm-up
     result.frames.reserve(std::size_t(std::max(1, repeat)));
     for (int i = 0; i < std::max(1, repeat); ++i)
-        result.frames.push_back(
-            time_one_frame(scene, assets, renderer, fb, image, result.last_stats));
+        result.frames.push_back(time_one_frame(scene, assets, renderer, bytes, result.last_stats));
     return result;
 }
 

@@ -92,11 +92,9 @@ std::string golden_display_png(const FloatImage& golden, const fs::path& golden_
 // scene's one renderer.
 Image render_frame(const Scene& scene, const SceneAssets& assets, SceneRenderer& renderer,
                    int frame) {
-    Framebuffer fb = make_framebuffer(scene);
-    raster::DrawStats stats;
-    const Scene posed = draw_frame(View::shaded, scene, assets, renderer, frame, fb, stats);
     Image image;
-    resolve_frame(fb, posed, image, renderer.settings().threads);
+    raster::DrawStats stats;
+    draw_frame(View::shaded, scene, assets, renderer, frame, FrameBuffers{nullptr, &image}, stats);
     return image;
 }
 

@@ -111,12 +111,16 @@ std::uint8_t quantize_unorm8(float value) {
     return std::uint8_t(std::floor(double(value) * 255.0 + 0.5));
 }
 
+float exposure_scale(float stops) {
+    return std::exp2(stops);
+}
+
 std::size_t encode_pixels(std::span<const glm::vec3> pixels, float exposure_stops,
                           PixelEncoding encoding, std::span<std::uint8_t> out) {
     if (out.size() != pixels.size() * 3)
         throw std::invalid_argument("encode_pixels: output must hold 3 bytes per pixel");
     const EncodeTable& table = encode_table();
-    const float scale = std::exp2(exposure_stops);
+    const float scale = exposure_scale(exposure_stops);
     std::size_t nan_count = 0;
     for (std::size_t i = 0; i < pixels.size(); ++i) {
         for (int c = 0; c < 3; ++c) {

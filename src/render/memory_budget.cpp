@@ -8,6 +8,7 @@
 #include "brougham/assets/mesh_cache.hpp"
 #include "brougham/core/diagnostics.hpp"
 #include "brougham/raster/framebuffer.hpp"
+#include "brougham/raster/tiled_rasterizer.hpp"
 
 namespace brougham {
 
@@ -49,6 +50,9 @@ MemoryEstimate estimate_render_memory(const Scene& scene) {
             largest_pass, Framebuffer::byte_count(light.shadow_map_size, light.shadow_map_size, 1));
     }
     estimate.shadow_maps += largest_pass;
+    // What a frame carries between passes (a depth, at 4× also a colour, per sample) is held
+    // only when no framebuffer is: the framebuffer counted above bounds it.
+    estimate.frame_arena = raster::TiledRasterizer::arena_budget;
     return estimate;
 }
 
@@ -61,7 +65,8 @@ void check_memory_budget(const Scene& scene) {
                     " at " + std::to_string(scene.image.samples) + " sample(s): " +
                     gib(estimate.framebuffer) + ", meshes: " + gib(estimate.meshes) +
                     (estimate.shadow_maps ? ", shadow maps: " + gib(estimate.shadow_maps) : "") +
-                    "), more than brougham's " + gib(memory_budget_bytes) +
+                    ", frame arena: " + gib(estimate.frame_arena) + "), more than brougham's " +
+                    gib(memory_budget_bytes) +
                     " budget; lower [image] width/height or samples, or use smaller meshes");
 }
 

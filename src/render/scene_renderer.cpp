@@ -58,30 +58,30 @@ struct ObjectDraw {
 template <class Rasterizer>
 void draw_range(Rasterizer& rasterizer, const Mesh& mesh, const ResolvedMaterial& material,
                 const LightUniforms& lights, const ObjectDraw& d, ShadingOverride view,
-                Framebuffer& fb, raster::DrawStats& stats) {
+                raster::DrawStats& stats) {
     const SurfaceMaps maps = surface_maps(material);
     const Shading shading = view == ShadingOverride::normals ? Shading::normals : material.shading;
     switch (shading) {
     case Shading::unlit:
         rasterizer.draw(mesh, UnlitShader{d.clip_from_object, material.diffuse, maps}, d.settings,
-                        fb, stats);
+                        stats);
         break;
     case Shading::normals:
         rasterizer.draw(mesh, NormalsShader{d.clip_from_object, d.normal_matrix, maps}, d.settings,
-                        fb, stats);
+                        stats);
         break;
     case Shading::lambert:
         rasterizer.draw(mesh,
                         LambertShader{d.clip_from_object, d.normal_matrix, material.diffuse, lights,
                                       d.world_from_object, maps},
-                        d.settings, fb, stats);
+                        d.settings, stats);
         break;
     case Shading::blinn_phong:
         rasterizer.draw(mesh,
                         BlinnPhongShader{d.clip_from_object, d.world_from_object, d.normal_matrix,
                                          d.camera_position, material.diffuse, material.specular,
                                          material.shininess, lights, maps},
-                        d.settings, fb, stats);
+                        d.settings, stats);
         break;
     }
 }
@@ -105,20 +105,25 @@ std::vector<glm::vec3> caster_corners(const Scene& scene, const SceneAssets& ass
 }
 
 // The depth pass of one light: every object, whole and with its own cull mode, through the
-// frame's rasterizer into a 1-sample depth buffer seen from the light.
+// frame's rasterizer into a 1-sample depth plane seen from the light.
 template <class Rasterizer>
 ShadowMap draw_shadow_map(Rasterizer& rasterizer, const Scene& scene, const SceneAssets& assets,
                           const ShadowCamera& camera) {
-    Framebuffer depth(camera.size, camera.size, 1); // constructed cleared: depth 1
-    raster::DrawStats stats;                        // the frame's counts leave the pass out
+    // A frame of its own whose only output is each texel's depth.
+    std::vector<float> depths;
+    raster::FrameOutputs outputs;
+    outputs.depths = &depths;
+    raster::DrawStats stats; // the frame's counts leave the pass out
+    rasterizer.begin_frame({camera.size, camera.size, 1}, outputs);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const glm::mat4 world_from_object =
             world_from_object_of(scene.objects[i], assets.objects[i]);
         rasterizer.draw(*assets.objects[i].mesh,
                         DepthShader{camera.clip_from_world * world_from_object},
-                        draw_settings_of(scene.objects[i], world_from_object, i), depth, stats);
+                        draw_settings_of(scene.objects[i], world_from_object, i), stats);
     }
-    return ShadowMap(camera, std::move(depth.depths()));
+    rasterizer.end_frame(stats);
+    return ShadowMap(camera, std::move(depths));
 }
 
 // A shadow map for each directional light with `shadows = true`, its pointer set in `lights`.
@@ -147,8 +152,10 @@ std::vector<std::unique_ptr<ShadowMap>> draw_shadow_maps(Rasterizer& rasterizer,
 
 template <class Rasterizer>
 void draw_objects(Rasterizer& rasterizer, const Scene& scene, const SceneAssets& assets,
-                  const RenderSettings& settings, Framebuffer& fb, raster::DrawStats& stats) {
-    const float aspect = float(fb.width()) / float(fb.height());
+                  const RenderSettings& settings, const raster::FrameOutputs& outputs,
+                  raster::DrawStats& stats) {
+    const raster::FrameSpec spec = frame_spec_of(scene, outputs);
+    const float aspect = float(spec.width) / float(spec.height);
     const glm::mat4 clip_from_world = scene.camera.clip_from_world(aspect);
     LightUniforms lights = light_uniforms(scene.lights);
     const glm::vec3 camera_position = scene.camera.position;
@@ -161,6 +168,7 @@ void draw_objects(Rasterizer& rasterizer, const Scene& scene, const SceneAssets&
             : std::vector<std::unique_ptr<ShadowMap>>{};
     if (!shadow_maps.empty()) stats.ms_shadow += shadow_timer.lap_ms();
 
+    rasterizer.begin_frame(spec, outputs);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];
         const ObjectAssets& loaded = assets.objects[i];
@@ -174,7 +182,7 @@ void draw_objects(Rasterizer& rasterizer, const Scene& scene, const SceneAssets&
 
         // One draw per material range, in order (a mesh without ranges is one default draw).
         if (mesh.material_ranges.empty()) {
-            draw_range(rasterizer, mesh, loaded.materials.fallback, lights, d, settings.shading, fb,
+            draw_range(rasterizer, mesh, loaded.materials.fallback, lights, d, settings.shading,
                        stats);
             continue;
         }
@@ -182,9 +190,10 @@ void draw_objects(Rasterizer& rasterizer, const Scene& scene, const SceneAssets&
             d.settings.first_triangle = range.first_triangle;
             d.settings.triangle_count = range.triangle_count;
             draw_range(rasterizer, mesh, loaded.materials.of(range.material), lights, d,
-                       settings.shading, fb, stats);
+                       settings.shading, stats);
         }
     }
+    rasterizer.end_frame(stats);
 }
 
 } // namespace
@@ -218,23 +227,43 @@ Framebuffer make_framebuffer(const Scene& scene) {
     return Framebuffer(scene.image.width, scene.image.height, scene.image.samples);
 }
 
+raster::FrameSpec frame_spec_of(const Scene& scene, const raster::FrameOutputs& outputs) {
+    const glm::vec4 background(scene.image.background, 1.0f);
+    if (const Framebuffer* fb = outputs.framebuffer)
+        return {fb->width(), fb->height(), fb->samples(), background};
+    return {scene.image.width, scene.image.height, scene.image.samples, background};
+}
+
+raster::FrameOutputs frame_outputs_of(const Scene& scene, const FrameBuffers& buffers) {
+    raster::FrameOutputs outputs;
+    outputs.framebuffer = buffers.framebuffer;
+    outputs.image = buffers.image;
+    outputs.camera = &scene.camera;
+    outputs.rgb8 = buffers.rgb8;
+    outputs.exposure = scene.image.exposure;
+    return outputs;
+}
+
 SceneRenderer::SceneRenderer(const RenderSettings& settings)
     : settings_(settings) {
     if (settings.rasterizer == RasterizerKind::tiled)
         tiled_ = std::make_unique<raster::TiledRasterizer>(settings.threads);
+    else
+        reference_ = std::make_unique<raster::ReferenceRasterizer>();
 }
 
 SceneRenderer::~SceneRenderer() = default;
 SceneRenderer::SceneRenderer(SceneRenderer&&) noexcept = default;
 SceneRenderer& SceneRenderer::operator=(SceneRenderer&&) noexcept = default;
 
-void SceneRenderer::render(const Scene& scene, const SceneAssets& assets, Framebuffer& fb,
-                           raster::DrawStats& stats, ShadingOverride shading) {
+void SceneRenderer::render(const Scene& scene, const SceneAssets& assets,
+                           const FrameBuffers& buffers, raster::DrawStats& stats,
+                           ShadingOverride shading) {
     RenderSettings settings = settings_;
     settings.shading = shading;
-    fb.clear(glm::vec4(scene.image.background, 1.0f), settings.threads);
+    const raster::FrameOutputs outputs = frame_outputs_of(scene, buffers);
     with_chosen_rasterizer(*this, [&](auto& rasterizer) {
-        draw_objects(rasterizer, scene, assets, settings, fb, stats);
+        draw_objects(rasterizer, scene, assets, settings, outputs, stats);
     });
 }
 

@@ -1,6 +1,7 @@
 #include "brougham/views/view.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "brougham/render/rasterizer_choice.hpp"
 #include "brougham/shading/barycentric_view_shader.hpp"
@@ -26,9 +27,12 @@ namespace {
 // Every object through one view shader (whole meshes: materials play no part).
 template <class Rasterizer>
 void draw_with_view_shader(Rasterizer& rasterizer, View view, const Scene& scene,
-                           const SceneAssets& assets, Framebuffer& fb, raster::DrawStats& stats) {
+                           const SceneAssets& assets, const raster::FrameOutputs& outputs,
+                           raster::DrawStats& stats) {
+    const raster::FrameSpec spec = frame_spec_of(scene, outputs);
     const glm::mat4 clip_from_world =
-        scene.camera.clip_from_world(float(fb.width()) / float(fb.height()));
+        scene.camera.clip_from_world(float(spec.width) / float(spec.height));
+    rasterizer.begin_frame(spec, outputs);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Mesh& mesh = *assets.objects[i].mesh;
         const glm::mat4 world_from_object =
@@ -37,11 +41,12 @@ void draw_with_view_shader(Rasterizer& rasterizer, View view, const Scene& scene
             draw_settings_of(scene.objects[i], world_from_object, i);
         const glm::mat4 clip_from_object = clip_from_world * world_from_object;
         if (view == View::uv)
-            rasterizer.draw(mesh, UvViewShader{clip_from_object}, settings, fb, stats);
+            rasterizer.draw(mesh, UvViewShader{clip_from_object}, settings, stats);
         else
             rasterizer.draw(barycentric_mesh(mesh), BarycentricViewShader{clip_from_object},
-                            settings, fb, stats);
+                            settings, stats);
     }
+    rasterizer.end_frame(stats);
 }
 
 bool is_png(const std::filesystem::path& path) {
@@ -63,18 +68,52 @@ WriteSummary write_raw(const ViewImage& view, Image image, const std::filesystem
 
 } // namespace
 
+ViewNeeds view_needs(View view, ImageFormat format) {
+    const bool png = format == ImageFormat::png;
+    ViewNeeds needs;
+    switch (view) {
+    case View::shaded:
+        needs.rgb8 = png;
+        needs.image = !png;
+        break;
+    case View::overdraw:
+        needs.framebuffer = true;
+        break;
+    case View::overdraw_heat:
+        needs.framebuffer = true;
+        needs.image = !png;
+        break;
+    case View::tiles:
+        needs.image = !png;
+        break;
+    case View::depth:
+    case View::normals:
+    case View::uv:
+    case View::barycentric:
+    case View::wireframe:
+        needs.image = true;
+        break;
+    }
+    return needs;
+}
+
 void render_view(View view, const Scene& scene, const SceneAssets& assets, SceneRenderer& renderer,
-                 Framebuffer& fb, raster::DrawStats& stats) {
+                 const FrameBuffers& buffers, raster::DrawStats& stats) {
     if (view != View::uv && view != View::barycentric) {
-        renderer.render(scene, assets, fb, stats,
+        renderer.render(scene, assets, buffers, stats,
                         view == View::normals ? ShadingOverride::normals
                                               : renderer.settings().shading);
         return;
     }
-    fb.clear(glm::vec4(scene.image.background, 1.0f));
+    const raster::FrameOutputs outputs = frame_outputs_of(scene, buffers);
     with_chosen_rasterizer(renderer, [&](auto& rasterizer) {
-        draw_with_view_shader(rasterizer, view, scene, assets, fb, stats);
+        draw_with_view_shader(rasterizer, view, scene, assets, outputs, stats);
     });
+}
+
+void render_view(View view, const Scene& scene, const SceneAssets& assets, SceneRenderer& renderer,
+                 Framebuffer& fb, raster::DrawStats& stats) {
+    render_view(view, scene, assets, renderer, FrameBuffers{&fb}, stats);
 }
 
 void render_view(View view, const Scene& scene, const SceneAssets& assets,
@@ -86,15 +125,33 @@ void render_view(View view, const Scene& scene, const SceneAssets& assets,
 WriteSummary write_view(View view, const Scene& scene, const SceneAssets& assets,
                         const Framebuffer& fb, const Image& image,
                         const std::filesystem::path& output) {
-    const int w = fb.width(), h = fb.height();
+    // write_view only reads the buffers it is given.
+    return write_view(view, scene, assets,
+                      FrameBuffers{const_cast<Framebuffer*>(&fb), const_cast<Image*>(&image)},
+                      output);
+}
+
+WriteSummary write_view(View view, const Scene& scene, const SceneAssets& assets,
+                        const FrameBuffers& buffers, const std::filesystem::path& output) {
+    const int w = scene.image.width, h = scene.image.height;
+    const ViewNeeds needs = view_needs(view, image_format_of(output));
+    if ((needs.framebuffer && !buffers.framebuffer) || (needs.image && !buffers.image) ||
+        (needs.rgb8 && !buffers.rgb8))
+        throw std::logic_error("write_view: the frame was not resolved into what the view needs");
+    const Image no_image;
+    const Image& image = buffers.image ? *buffers.image : no_image;
     switch (view) {
     case View::shaded:
+        if (needs.rgb8) {
+            write_png_rgb8(buffers.rgb8->bytes, w, h, output);
+            return {buffers.rgb8->nan_components};
+        }
         return write_image(image, output);
     case View::overdraw:
-        write_png_gray8(overdraw_view(fb), w, h, output);
+        write_png_gray8(overdraw_view(*buffers.framebuffer), w, h, output);
         return {};
     case View::overdraw_heat:
-        return write_raw(overdraw_heat_view(fb), image, output);
+        return write_raw(overdraw_heat_view(*buffers.framebuffer), image, output);
     case View::depth:
         return write_raw({w, h, depth_view(image)}, image, output);
     case View::normals:

@@ -2,9 +2,10 @@
 // Steady-state frame timing for `brougham bench` and bench/: a loaded scene drawn again and
 // again into one framebuffer, the way llvmpipe_ref times glClear + glDrawElements + glFinish.
 //
-// One frame = clear + draw every object + resolve (render_scene, then resolve_framebuffer).
-// Mesh loading, the sRGB encode and writing an image are not part of a frame. The first frame
-// is a warm-up (page faults on the framebuffer, thread-pool start) and is not reported.
+// One frame = every object drawn from the background and resolved into the 8-bit sRGB bytes a
+// PNG of it holds (SceneRenderer::render into an Rgb8Image), as llvmpipe_ref's frame ends in
+// its 8-bit colour buffer. Mesh loading, PNG compression and writing a file are not part of a
+// frame. The first frame is a warm-up (page faults, thread-pool start) and is not reported.
 // Timings are wall-clock and noisy on a shared machine: compare ratios measured in one run.
 
 #include <vector>
@@ -17,9 +18,10 @@
 
 namespace brougham {
 
-// Milliseconds of one measured frame, by stage. `clear` is the part of render_scene that no
-// draw stage accounts for (the framebuffer clear and per-draw set-up); `shadow` the whole
-// shadow pass (every shadow map, its own stages included); `total` is the frame.
+// Milliseconds of one measured frame, by stage. `clear` is the part of the frame that no stage
+// accounts for (starting the frame and each draw); `shadow` the whole shadow pass (every
+// shadow map, its own stages included); `resolve` the tiles' resolve into the bytes; `total`
+// is the frame.
 struct FrameTiming {
     double total = 0, clear = 0, vertex = 0, clip_setup = 0, binning = 0, raster = 0, shadow = 0,
            resolve = 0;

@@ -1,6 +1,8 @@
 #pragma once
 // A resolved image, ready to be written: one value per pixel, row 0 at the top.
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,16 @@ struct Image {
     float exposure = 0; // stops, applied before the sRGB encode of 8-bit outputs
 
     std::size_t pixel_count() const { return std::size_t(width) * std::size_t(height); }
+};
+
+// An image already encoded for an 8-bit file: interleaved RGB bytes, row 0 at the top. For the
+// shaded view these are the image's colour × 2^exposure through the sRGB table (srgb.hpp),
+// the bytes its PNG holds, made without the float Image in between.
+struct Rgb8Image {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> bytes; // 3 per pixel
+    std::size_t nan_components = 0;  // NaN colour components, written as 0
 };
 
 } // namespace brougham

@@ -31,6 +31,9 @@ float decode_srgb(std::uint8_t code);
 // Raw (not sRGB) 8-bit quantization for data views: round(255 · clamp(v, 0, 1)), NaN → 0.
 std::uint8_t quantize_unorm8(float value);
 
+// The factor 2^stops by which 8-bit outputs scale linear colour before encoding it.
+float exposure_scale(float stops);
+
 // How 8-bit outputs turn a float into a code.
 enum class PixelEncoding {
     srgb, // the image: linear light, sRGB-encoded

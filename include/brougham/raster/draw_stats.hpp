@@ -15,6 +15,9 @@ struct DrawStats {
     std::uint64_t fragments = 0;  // (pixel, triangle) pairs that passed coverage
 
     double ms_vertex = 0, ms_clip_setup = 0, ms_binning = 0, ms_raster = 0;
+    // Resolving the frame's samples into its outputs (raster/resolve.hpp); the tiled
+    // rasterizer resolves inside its tile tasks, and this is their share of the pass.
+    double ms_resolve = 0;
     // The whole shadow pass of a scene (fitting and drawing every shadow map); its own counts
     // and stage times are not in the fields above, which describe the frame's draws.
     double ms_shadow = 0;
@@ -25,6 +28,7 @@ struct DrawStats {
         fragments += o.fragments;
         ms_vertex += o.ms_vertex, ms_clip_setup += o.ms_clip_setup;
         ms_binning += o.ms_binning, ms_raster += o.ms_raster, ms_shadow += o.ms_shadow;
+        ms_resolve += o.ms_resolve;
         return *this;
     }
 };

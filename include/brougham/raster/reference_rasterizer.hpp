@@ -7,13 +7,19 @@
 //   primitive stage  assemble, drop non-finite, clip, snap, cull, set up  (primitive_stage.hpp)
 //   raster stage     every sample of the triangle's pixel box: inside all three edges? (below)
 //   pixel stage      early depth, shade at the pixel centre, write        (pixel_stage.hpp)
+// A frame (begin_frame, draws, end_frame) is drawn into one full-frame framebuffer — the
+// outputs' own, or one the rasterizer keeps — cleared to the background at its start and
+// resolved into the outputs at its end (raster/resolve.hpp, resolve_outputs).
 
+#include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "brougham/assets/mesh.hpp"
 #include "brougham/core/stopwatch.hpp"
 #include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/draw_stats.hpp"
+#include "brougham/raster/frame_outputs.hpp"
 #include "brougham/raster/framebuffer.hpp"
 #include "brougham/raster/pixel_stage.hpp"
 #include "brougham/raster/primitive_stage.hpp"
@@ -23,6 +29,18 @@ namespace brougham::raster {
 
 class ReferenceRasterizer {
 public:
+    // The frame interface of TiledRasterizer. begin_frame clears the frame's framebuffer to
+    // spec.background; draws go straight into it; end_frame resolves it into the outputs on
+    // the calling thread.
+    void begin_frame(const FrameSpec& spec, const FrameOutputs& outputs);
+    template <Shader S>
+    void draw(const Mesh& mesh, const S& shader, const DrawSettings& settings, DrawStats& stats) {
+        if (!frame_) throw std::logic_error("ReferenceRasterizer::draw: no frame begun");
+        draw(mesh, shader, settings, *frame_, stats);
+    }
+    void end_frame(DrawStats& stats);
+
+    // One draw into `fb` as it is.
     template <Shader S>
     void draw(const Mesh& mesh, const S& shader, const DrawSettings& settings, Framebuffer& fb,
               DrawStats& stats) const {
@@ -55,6 +73,12 @@ public:
                 if (const std::uint32_t mask = coverage_mask(tri, x, y, target.samples))
                     shade_pixel(shader, tri, x, y, mask, settings, target, stats.fragments);
     }
+
+private:
+    FrameSpec spec_;
+    FrameOutputs outputs_;
+    Framebuffer* frame_ = nullptr;     // the open frame's framebuffer
+    std::unique_ptr<Framebuffer> own_; // kept from frame to frame when outputs have none
 };
 
 } // namespace brougham::raster

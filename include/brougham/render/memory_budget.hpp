@@ -12,7 +12,11 @@
 //   (`f 1 1 1` lines: 2.7 bytes per face corner); a file referenced many times counts once,
 //   as it is loaded once (MeshCache);
 // - shadow maps: each shadowing light keeps its depths (4 B per texel) for the frame, and the
-//   largest one's pass needs a 1-sample framebuffer while it is drawn.
+//   largest one's pass needs a 1-sample framebuffer while it is drawn;
+// - the frame's arena: the tiled rasterizer records a frame's draws into at most
+//   TiledRasterizer::arena_budget bytes (raster/tiled_rasterizer.hpp). What a frame that
+//   outgrows it carries from one pass to the next (a depth, at 4× also a colour, per sample) is
+//   held only when no framebuffer is, so the framebuffer's count covers it.
 
 #include <cstdint>
 #include <filesystem>
@@ -33,7 +37,8 @@ struct MemoryEstimate {
     std::uint64_t framebuffer = 0; // framebuffer and resolved image
     std::uint64_t meshes = 0;      // every distinct mesh file of the scene
     std::uint64_t shadow_maps = 0; // the shadowing lights' maps and the largest one's pass
-    std::uint64_t total() const { return framebuffer + meshes + shadow_maps; }
+    std::uint64_t frame_arena = 0; // recorded draws, and what a pass carries to the next
+    std::uint64_t total() const { return framebuffer + meshes + shadow_maps + frame_arena; }
 };
 
 // Framebuffer + resolved image bytes for a width × height image with `samples` per pixel.

@@ -10,16 +10,15 @@
 
 namespace brougham {
 
-// Calls draw(rasterizer) with the rasterizer `renderer`'s settings chose: the tiled one it
-// keeps (its threads and working memory), or the stateless reference rasterizer.
+// Calls draw(rasterizer) with the rasterizer `renderer`'s settings chose and it keeps: the
+// tiled one (its threads and working memory) or the reference one (its framebuffer).
 template <class Draw>
 void with_chosen_rasterizer(SceneRenderer& renderer, Draw&& draw) {
     if (raster::TiledRasterizer* tiled = renderer.tiled_rasterizer()) {
         draw(*tiled);
         return;
     }
-    const raster::ReferenceRasterizer reference;
-    draw(reference);
+    draw(*renderer.reference_rasterizer());
 }
 
 } // namespace brougham

@@ -4,8 +4,10 @@
 
 #include <memory>
 
+#include "brougham/image/image.hpp"
 #include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/draw_stats.hpp"
+#include "brougham/raster/frame_outputs.hpp"
 #include "brougham/raster/framebuffer.hpp"
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_assets.hpp"
@@ -47,9 +49,27 @@ int rasterizer_thread_count(int requested);
 // to scene.image).
 Framebuffer make_framebuffer(const Scene& scene);
 
+// The frame the scene asks for: its [image] size and samples — or the size and samples of the
+// outputs' framebuffer when there is one, which the frame is drawn into as it is — and its
+// background (alpha 1).
+raster::FrameSpec frame_spec_of(const Scene& scene, const raster::FrameOutputs& outputs);
+
+// What a frame of a scene is resolved into (raster/frame_outputs.hpp): the buffers its caller
+// keeps from frame to frame; only those given are made. The image's depth comes from the
+// scene's camera, the rgb8 bytes take the scene's exposure.
+struct FrameBuffers {
+    Framebuffer* framebuffer = nullptr;
+    Image* image = nullptr;
+    Rgb8Image* rgb8 = nullptr;
+};
+
+// The outputs of a frame of `scene` into `buffers`.
+raster::FrameOutputs frame_outputs_of(const Scene& scene, const FrameBuffers& buffers);
+
 namespace raster {
 class TiledRasterizer;
-}
+class ReferenceRasterizer;
+} // namespace raster
 
 // Draws scenes with one set of settings, frame after frame. It keeps the tiled rasterizer — its
 // threads and its working memory — between frames, so a sequence or a benchmark does not pay
@@ -62,22 +82,30 @@ public:
     SceneRenderer& operator=(SceneRenderer&&) noexcept;
 
     const RenderSettings& settings() const { return settings_; }
-    // The tiled rasterizer it keeps, for draws with other shaders (the uv and barycentric
-    // views); null when the settings ask for the reference rasterizer.
+    // The rasterizer it keeps, for draws with other shaders (the uv and barycentric views):
+    // the tiled one, or (null tiled) the reference one, as the settings ask.
     raster::TiledRasterizer* tiled_rasterizer() { return tiled_.get(); }
+    raster::ReferenceRasterizer* reference_rasterizer() { return reference_.get(); }
 
-    // Clears `fb` to the scene's background and draws every object, shaded as `shading` says
-    // (by default as the settings say). Stats accumulate into `stats`.
+    // One frame: the shadow maps, then every object, shaded as `shading` says (by default as
+    // the settings say), from the scene's background into `buffers`. Stats accumulate into
+    // `stats`.
+    void render(const Scene& scene, const SceneAssets& assets, const FrameBuffers& buffers,
+                raster::DrawStats& stats) {
+        render(scene, assets, buffers, stats, settings_.shading);
+    }
+    void render(const Scene& scene, const SceneAssets& assets, const FrameBuffers& buffers,
+                raster::DrawStats& stats, ShadingOverride shading);
+    // The same into `fb` (the scene's size) alone.
     void render(const Scene& scene, const SceneAssets& assets, Framebuffer& fb,
                 raster::DrawStats& stats) {
-        render(scene, assets, fb, stats, settings_.shading);
+        render(scene, assets, FrameBuffers{&fb}, stats, settings_.shading);
     }
-    void render(const Scene& scene, const SceneAssets& assets, Framebuffer& fb,
-                raster::DrawStats& stats, ShadingOverride shading);
 
 private:
     RenderSettings settings_;
-    std::unique_ptr<raster::TiledRasterizer> tiled_; // null for the reference rasterizer
+    std::unique_ptr<raster::TiledRasterizer> tiled_;         // null for the reference
+    std::unique_ptr<raster::ReferenceRasterizer> reference_; // null for the tiled
 };
 
 // One frame with a renderer of its own: SceneRenderer(settings).render(…).

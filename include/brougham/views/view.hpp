@@ -44,20 +44,35 @@ enum class View {
 void check_view_attributes(View view, const Scene& scene, const SceneAssets& assets,
                            Diagnostics& diagnostics);
 
-// Clears `fb` and draws what `view` needs: the scene's materials, or the normals, uv or
-// barycentric shader on every object. A sequence passes one renderer for all its frames.
+// Which of a frame's buffers (render/scene_renderer.hpp, FrameBuffers) write_view reads for
+// `view` written to a file of `format`: a PNG of the image needs only its rgb8 bytes, the
+// overdraw views the framebuffer's counts, every other view the resolved image.
+struct ViewNeeds {
+    bool framebuffer = false, image = false, rgb8 = false;
+};
+ViewNeeds view_needs(View view, ImageFormat format);
+
+// Draws one frame of what `view` needs — the scene's materials, or the normals, uv or
+// barycentric shader on every object — from the scene's background into `buffers`. A
+// sequence passes one renderer for all its frames.
+void render_view(View view, const Scene& scene, const SceneAssets& assets, SceneRenderer& renderer,
+                 const FrameBuffers& buffers, raster::DrawStats& stats);
 void render_view(View view, const Scene& scene, const SceneAssets& assets, SceneRenderer& renderer,
                  Framebuffer& fb, raster::DrawStats& stats);
 void render_view(View view, const Scene& scene, const SceneAssets& assets,
                  const RenderSettings& settings, Framebuffer& fb, raster::DrawStats& stats);
 
-// Writes one frame of `view` (rendered by render_view into fb and resolved into image) to
+// Writes one frame of `view` (rendered by render_view into the buffers view_needs names) to
 // `output`, in the format its extension names (image_format_of, image_io.hpp):
-// - shaded and wireframe: write_image, as any render;
+// - shaded: its rgb8 bytes to a PNG, else write_image;
+// - wireframe: write_image, as any render;
 // - normals, uv, barycentric: their colours raw (round(255·v)) to a PNG, else write_image;
 // - depth, overdraw-heat, tiles: their ViewImage raw to a PNG, else as linear colour with
 //   coverage 1 and depth +inf through write_image;
 // - overdraw: its one-channel PNG, whatever the extension.
+// The buffers are only read.
+WriteSummary write_view(View view, const Scene& scene, const SceneAssets& assets,
+                        const FrameBuffers& buffers, const std::filesystem::path& output);
 WriteSummary write_view(View view, const Scene& scene, const SceneAssets& assets,
                         const Framebuffer& fb, const Image& image,
                         const std::filesystem::path& output);

@@ -39,6 +39,14 @@ public:
     const std::uint32_t* end(int tile) const {
         return ids_.data() + offsets_[std::size_t(tile) + 1];
     }
+    bool empty(int tile) const {
+        return offsets_[std::size_t(tile)] == offsets_[std::size_t(tile) + 1];
+    }
+
+    // Bytes the bins hold now.
+    std::size_t bytes() const {
+        return (offsets_.capacity() + ids_.capacity()) * sizeof(std::uint32_t);
+    }
 
 private:
     std::vector<std::uint32_t> offsets_; // tile t's ids are ids_[offsets_[t], offsets_[t + 1])

@@ -1,0 +1,138 @@
+#pragma once
+// One set-up triangle inside one tile, block by block: the tiled rasterizer's raster stage
+// (raster/tiled_rasterizer.hpp). 8×8 blocks are rejected or accepted whole from the edge
+// functions at their extremes, and only partial blocks test sample by sample; the covered
+// pixels go to the pixel stage (raster/pixel_stage.hpp) with the coverage masks the reference
+// rasterizer computes, so they get the same bits.
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+
+#include "brougham/raster/detail/block_coverage.hpp"
+#include "brougham/raster/detail/tile_grid.hpp"
+#include "brougham/raster/draw_call.hpp"
+#include "brougham/raster/pixel_stage.hpp"
+#include "brougham/raster/render_target.hpp"
+#include "brougham/raster/shader.hpp"
+#include "brougham/raster/triangle_setup.hpp"
+
+namespace brougham::raster::detail {
+
+// Where the samples of a block can lie, in sub-pixel units: the box spanned by the sample
+// pattern over the block's pixels. An edge function is linear, so its extremes over the box
+// are at the corners.
+struct SampleBox {
+    std::int64_t x0, y0, x1, y1;
+};
+
+inline SampleBox sample_box(int bx0, int by0, int bx1, int by1, int samples) {
+    std::int64_t lo_x = subpixel_scale, hi_x = 0, lo_y = subpixel_scale, hi_y = 0;
+    for (const FixedPoint2& s : sample_pattern(samples)) {
+        lo_x = std::min(lo_x, s.x), hi_x = std::max(hi_x, s.x);
+        lo_y = std::min(lo_y, s.y), hi_y = std::max(hi_y, s.y);
+    }
+    return {bx0 * subpixel_scale + lo_x, by0 * subpixel_scale + lo_y, bx1 * subpixel_scale + hi_x,
+            by1 * subpixel_scale + hi_y};
+}
+
+template <int N>
+BlockCoverage classify_block(const SetupTriangle<N>& tri, const SampleBox& box) {
+    bool full = true;
+    for (const EdgeFunction& e : tri.edges) {
+        const int inside = int(e.inside(box.x0, box.y0)) + int(e.inside(box.x1, box.y0)) +
+                           int(e.inside(box.x0, box.y1)) + int(e.inside(box.x1, box.y1));
+        if (inside == 0) return BlockCoverage::none;
+        if (inside != 4) full = false;
+    }
+    return full ? BlockCoverage::full : BlockCoverage::partial;
+}
+
+// The coverage mask of a fully covered block of columns × rows pixels.
+inline std::uint64_t full_block_mask(int columns, int rows) {
+    const std::uint64_t row_bits = (std::uint64_t(1) << columns) - 1;
+    std::uint64_t mask = 0;
+    for (int row = 0; row < rows; ++row) mask |= row_bits << (8 * row);
+    return mask;
+}
+
+// The 1× path: the sample is the pixel centre. Blocks are 8 pixels wide on the tile's own
+// 8-pixel grid (tiles are 64 wide), so a block row never leaves the tile; they are
+// classified from the edge functions' extremes over their pixel centres, and a partial
+// block gets its 64-bit coverage mask from 8-lane integer rows
+// (raster/detail/block_coverage.hpp). Each block row goes to the pixel stage as spans of
+// span_lanes pixels (shade_span_1x); a span cut short by the frame's right edge goes pixel by
+// pixel. Pixel order only matters within one triangle's fragments, which never overlap, so
+// block and lane order do not change bits.
+template <Shader S, int N>
+void rasterize_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, int tile_x0, int x_lo,
+                          int y_lo, int x_hi, int y_hi, const DrawSettings& settings,
+                          const RenderTarget& target, std::uint64_t& fragments) {
+    constexpr int block = coverage_block;
+    const TriangleEdges edges = TriangleEdges::of(tri);
+    const int first_bx = tile_x0 + ((x_lo - tile_x0) / block) * block;
+    for (int by = y_lo; by <= y_hi; by += block) {
+        const int rows = std::min(block, y_hi - by + 1);
+        for (int bx = first_bx; bx <= x_hi; bx += block) {
+            const int columns = std::min(block, target.width - bx);
+            // The triangle's own columns of the block: coverage is only evaluated there.
+            const int first_column = std::max(x_lo - bx, 0);
+            const int last_column = std::min(x_hi - bx, columns - 1);
+            const BlockCoverage coverage =
+                edges.classify(bx + first_column, by, bx + last_column, by + rows - 1);
+            if (coverage == BlockCoverage::none) continue;
+            const int width = last_column - first_column + 1;
+            const std::uint64_t mask = coverage == BlockCoverage::full
+                                           ? full_block_mask(width, rows) << first_column
+                                           : edges.coverage_1x(bx, by, first_column, width, rows);
+            constexpr std::uint32_t span_mask = (1u << span_lanes) - 1;
+            for (int row = 0; row < rows; ++row)
+                for (int first = 0; first < block; first += span_lanes) {
+                    const std::uint32_t span = std::uint32_t(mask >> (8 * row + first)) & span_mask;
+                    if (span == 0) continue;
+                    if (first + span_lanes <= columns) {
+                        shade_span_1x(shader, tri, bx + first, by + row, span, settings, target,
+                                      fragments);
+                        continue;
+                    }
+                    for (std::uint32_t bits = span; bits != 0; bits &= bits - 1)
+                        shade_pixel(shader, tri, bx + first + std::countr_zero(bits), by + row, 1u,
+                                    settings, target, fragments);
+                }
+        }
+    }
+}
+
+// One triangle inside one tile (inclusive pixel bounds), at any sample count.
+template <Shader S, int N>
+void rasterize_in_tile(const S& shader, const SetupTriangle<N>& tri, const TileRect& tile,
+                       const DrawSettings& settings, const RenderTarget& target,
+                       std::uint64_t& fragments) {
+    constexpr int block = coverage_block;
+    const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
+    const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
+    if (target.samples == 1) {
+        rasterize_in_tile_1x(shader, tri, tile.x0, x_lo, y_lo, x_hi, y_hi, settings, target,
+                             fragments);
+        return;
+    }
+    const std::uint32_t all_samples = (1u << target.samples) - 1;
+    for (int by = y_lo; by <= y_hi; by += block) {
+        const int by1 = std::min(by + block - 1, y_hi);
+        for (int bx = x_lo; bx <= x_hi; bx += block) {
+            const int bx1 = std::min(bx + block - 1, x_hi);
+            const BlockCoverage coverage =
+                classify_block(tri, sample_box(bx, by, bx1, by1, target.samples));
+            if (coverage == BlockCoverage::none) continue;
+            for (int y = by; y <= by1; ++y)
+                for (int x = bx; x <= bx1; ++x) {
+                    const std::uint32_t mask = coverage == BlockCoverage::full
+                                                   ? all_samples
+                                                   : coverage_mask(tri, x, y, target.samples);
+                    if (mask) shade_pixel(shader, tri, x, y, mask, settings, target, fragments);
+                }
+        }
+    }
+}
+
+} // namespace brougham::raster::detail
