@@ -284,6 +284,55 @@ TEST(TiledRasterizerIdentity, ShadowMapsAndShadowedFramesMatchAcrossRasterizersA
     }
 }
 
+// A frame of several draws through the frame interface (begin_frame, draws, end_frame), whose
+// shaders alternately never discard and discard through a cut-out texture: at 1× the tiled
+// rasterizer shades each run of non-discarding draws deferred, once per pixel after every depth
+// test, and a discarding draw at once, in between. Big soups overlap many times over, so most
+// tiles take the deferred path.
+TEST(TiledRasterizerIdentity, FramesMixingDeferredAndDiscardingDrawsMatchTheReference) {
+    // A cut-out: alpha 0 and 1 in a fine checker, so about half the fragments are discarded.
+    std::vector<glm::vec4> texels(16 * 16);
+    for (int i = 0; i < 16 * 16; ++i)
+        texels[std::size_t(i)] = {0.9f, 0.8f, 0.7f, ((i % 16 + i / 16) % 2) ? 1.0f : 0.0f};
+    const Texture cut_out(16, 16, texels);
+    raster::ReferenceRasterizer reference;
+    raster::TiledRasterizer tiled(2);
+    for (std::uint32_t seed = 4000; seed < 4040; ++seed) {
+        RandomScene s = make_scene(seed);
+        for (const glm::vec3& p : s.mesh.positions) s.mesh.uvs.push_back({p.x + p.z, p.y});
+        const raster::FrameSpec spec{s.width, s.height, s.samples, {0.1f, 0.2f, 0.3f, 1.0f}};
+        Framebuffer expected(s.width, s.height, s.samples), got(s.width, s.height, s.samples);
+        for (const bool is_tiled : {false, true}) {
+            raster::FrameOutputs outputs;
+            outputs.framebuffer = is_tiled ? &got : &expected;
+            raster::DrawStats stats;
+            const auto draws = [&](auto& rasterizer) {
+                rasterizer.begin_frame(spec, outputs);
+                for (int d = 0; d < 4; ++d) {
+                    LambertShader shader{s.clip_from_object,
+                                         s.normal_matrix,
+                                         {0.7f, 0.6f, 0.5f},
+                                         s.lights,
+                                         s.world_from_object};
+                    if (d % 2) shader.maps.color_texture = &cut_out;
+                    raster::DrawSettings settings = s.settings;
+                    settings.object_id = std::uint32_t(d + 1);
+                    rasterizer.draw(s.mesh, shader, settings, stats);
+                }
+                rasterizer.end_frame(stats);
+            };
+            if (is_tiled)
+                draws(tiled);
+            else
+                draws(reference);
+        }
+        ASSERT_TRUE(same_bits(expected.colors(), got.colors())) << "colour, seed " << seed;
+        ASSERT_TRUE(same_bits(expected.depths(), got.depths())) << "depth, seed " << seed;
+        ASSERT_TRUE(same_bits(expected.overdraw(), got.overdraw())) << "overdraw, seed " << seed;
+        ASSERT_TRUE(same_bits(expected.object_ids(), got.object_ids())) << "ids, seed " << seed;
+    }
+}
+
 // Triangles exactly on tile boundaries and spanning many tiles, on a viewport that is not a
 // multiple of 64.
 TEST(TiledRasterizerIdentity, TileBoundariesAndOddViewports) {

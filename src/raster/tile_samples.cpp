@@ -1,6 +1,7 @@
 #include "brougham/raster/detail/tile_samples.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 
 namespace brougham::raster {
@@ -20,9 +21,20 @@ RenderTarget TileSamples::view(const TileRect& rect, const FrameSpec& spec) {
         since_.resize(samples);
         ids_.resize(samples);
         overdraw_.resize(std::size_t(tile_size) * tile_size);
+        winners_.resize(std::size_t(tile_size) * tile_size);
     }
     return {colors_.data(), depths_.data(), overdraw_.data(), ids_.data(), spec.width,
             spec.height,    spec.samples,   rect.x0,          rect.y0,     tile_size};
+}
+
+std::uint32_t TileSamples::take_ids(std::uint64_t count) {
+    if (count >= std::uint64_t(UINT32_MAX - next_id_)) {
+        std::fill(winners_.begin(), winners_.end(), 0u);
+        next_id_ = 1;
+    }
+    const std::uint32_t first = next_id_;
+    next_id_ += std::uint32_t(count);
+    return first;
 }
 
 namespace {

@@ -7,6 +7,14 @@
 
 namespace brougham::raster {
 
+namespace {
+
+// A tile is shaded deferred when its triangles' pixel boxes cover it more than this many
+// times over: a box holds about twice its triangle, so about twice that overdraw.
+constexpr std::uint64_t deferred_box_overlap = 4;
+
+} // namespace
+
 TiledRasterizer::TiledRasterizer(int threads)
     : arena_(threads > 0 ? threads : tbb::this_task_arena::max_concurrency()) {}
 
@@ -55,13 +63,10 @@ void TiledRasterizer::run_pass(bool last, DrawStats& stats) {
     tbb::parallel_for(0, frame_.grid.tile_count(), [&](int tile) {
         const TileRect rect = frame_.grid.rect(tile);
         const bool first = !frame_.drawn[std::size_t(tile)];
-        bool reached = false;
+        std::uint64_t triangles = 0;
         for (const RecordedRange& r : frame_.ranges)
-            if (!r.range->bins.empty(tile)) {
-                reached = true;
-                break;
-            }
-        if (!reached) {
+            triangles += std::uint64_t(r.range->bins.end(tile) - r.range->bins.begin(tile));
+        if (triangles == 0) {
             if (last && first && !frame_.from_framebuffer) resolve_background(spec, rect, outputs);
             return;
         }
@@ -77,7 +82,43 @@ void TiledRasterizer::run_pass(bool last, DrawStats& stats) {
             samples.load(task.target, rect, carry_);
             if (spec.samples == 1) drawn_since = samples.drawn_since();
         }
-        for (const RecordedRange& r : frame_.ranges) r.draw->rasterize(*r.range, tile, task);
+        // In recording order; at 1× each run of draws that never discard is shaded deferred
+        // (raster/detail/tile_raster.hpp), a draw that may discard at once.
+        task.winners = samples.winners();
+        task.next_id = samples.take_ids(triangles);
+        // Deferring costs a second walk over each triangle's box and pays where pixels are
+        // covered many times over: only then (any choice gives the same bits).
+        bool deferrable = spec.samples == 1;
+        if (deferrable) {
+            std::uint64_t box_pixels = 0;
+            for (const RecordedRange& r : frame_.ranges)
+                if (!r.range->bins.empty(tile))
+                    box_pixels += r.draw->box_pixels(*r.range, tile, rect);
+            const std::uint64_t pixels =
+                std::uint64_t(rect.x1 - rect.x0 + 1) * std::uint64_t(rect.y1 - rect.y0 + 1);
+            deferrable = box_pixels > deferred_box_overlap * pixels;
+        }
+        std::size_t run = 0; // the first range of the deferred run, or none
+        bool running = false;
+        std::uint32_t run_id = 0;
+        const auto shade_run = [&](std::size_t end) {
+            task.next_id = run_id;
+            for (std::size_t i = run; i < end; ++i)
+                frame_.ranges[i].draw->shade_pass(*frame_.ranges[i].range, tile, task);
+            running = false;
+        };
+        for (std::size_t i = 0; i < frame_.ranges.size(); ++i) {
+            const RecordedRange& r = frame_.ranges[i];
+            if (r.range->bins.empty(tile)) continue;
+            if (deferrable && !r.draw->discards()) {
+                if (!running) running = true, run = i, run_id = task.next_id;
+                r.draw->depth_pass(*r.range, tile, task);
+                continue;
+            }
+            if (running) shade_run(i);
+            r.draw->rasterize(*r.range, tile, task);
+        }
+        if (running) shade_run(frame_.ranges.size());
         const Clock::time_point rasterized = Clock::now();
         nans += resolve_tile(task.target, rect, outputs, drawn_since);
         if (carry) TileSamples::store(task.target, rect, carry_);

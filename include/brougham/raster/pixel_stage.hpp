@@ -5,11 +5,11 @@
 //   shade once at the pixel centre → write colour, depth and object id of the samples that
 //   passed (nothing when the shader discards).
 // Both rasterizers call this with the same coverage mask, so they write the same bits.
-// shade_span_1x is the same stage for span_lanes adjacent pixels of one row at 1×: depth, the
-// depth test and the varyings are evaluated lane by lane with the very expressions of
-// shade_pixel (so each lane gets the same bits), in fixed-width loops the compiler vectorizes;
-// a shader with a span form (SpanShader) then shades the span in one call, any other shader
-// lane by lane.
+// shade_span_1x is the same stage for span_lanes adjacent pixels of one row at 1×, in three
+// steps (depth test, shading, writes): depth, the depth test and the varyings are evaluated
+// lane by lane with the very expressions of shade_pixel (so each lane gets the same bits), in
+// fixed-width loops the compiler vectorizes; a shader with a span form (SpanShader) then
+// shades the span in one call, any other shader lane by lane.
 
 #include <algorithm>
 #include <bit>
@@ -111,13 +111,17 @@ void shade_pixel(const S& shader, const SetupTriangle<N>& tri, int x, int y, std
     }
 }
 
-// shade_pixel at 1× for pixels (x0 + i, y), i in [0, span_lanes), whose bit i is set in
-// `covered`. Precondition: all span_lanes pixels lie inside the framebuffer row and inside the
-// calling task's tile (lanes that are not covered are still read, never written).
-template <Shader S, int N>
-void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
-                   std::uint32_t covered, const DrawSettings& settings, const RenderTarget& target,
-                   std::uint64_t& fragments) {
+// The three steps of shade_pixel at 1× for the span of pixels (x0 + i, y), i in
+// [0, span_lanes), whose bit i is set in a lane mask. Precondition: every lane's pixel lies in
+// the storage the target views (lanes that are not covered are read, never written).
+
+// Step 1: counts the covered lanes' fragments and overdraw and tests their depth at the pixel
+// centres (the 1× sample and shading point); returns the covered lanes nearer than the
+// target's depth, and every lane's depth in `depth`.
+template <int N>
+std::uint32_t test_span_depth_1x(const SetupTriangle<N>& tri, int x0, int y, std::uint32_t covered,
+                                 const RenderTarget& target, std::uint64_t& fragments,
+                                 float (&depth)[span_lanes]) {
     constexpr int W = span_lanes;
     const std::size_t first = target.pixel(x0, y);
     std::uint32_t count = 0; // a lane loop, not std::popcount: no POPCNT in the x86-64 baseline
@@ -127,46 +131,57 @@ void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
         count += lane;
     }
     fragments += count;
-
-    // Early depth test at the pixel centres (the 1× sample and shading point).
     const float cy = float(y) + 0.5f;
-    float cx[W], depth[W];
+    float cx[W];
     for (int i = 0; i < W; ++i) cx[i] = float(x0 + i) + 0.5f;
     for (int i = 0; i < W; ++i) depth[i] = depth_at(tri, cx[i], cy);
     bool nearer[W];
     for (int i = 0; i < W; ++i) nearer[i] = depth[i] < target.depths[first + std::size_t(i)];
     std::uint32_t passed = 0;
     for (int i = 0; i < W; ++i) passed |= std::uint32_t(nearer[i]) << i;
-    passed &= covered;
-    if (!passed) return;
+    return passed & covered;
+}
 
-    // The varyings of all lanes, as interpolate_fragment computes them for one.
+// Step 2: the shader's colours for the lanes `lanes` (not 0); out.kept says which it kept.
+// The varyings of all lanes are evaluated as interpolate_fragment evaluates them for one.
+template <Shader S, int N>
+void shade_span_lanes_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
+                         std::uint32_t lanes, SpanColors& out) {
+    constexpr int W = span_lanes;
     using V = typename S::Varyings;
     FragmentSpan<V> span;
+    const float cy = float(y) + 0.5f;
     const float dy = cy - tri.reference_y();
     float dx[W];
-    for (int i = 0; i < W; ++i) span.x[i] = cx[i];
-    for (int i = 0; i < W; ++i) dx[i] = cx[i] - tri.reference_x();
+    for (int i = 0; i < W; ++i) span.x[i] = float(x0 + i) + 0.5f;
+    for (int i = 0; i < W; ++i) dx[i] = span.x[i] - tri.reference_x();
     for (int i = 0; i < W; ++i) span.inv_w[i] = tri.inv_w.at_offset(dx[i], dy);
     for (int k = 0; k < N; ++k)
         for (int i = 0; i < W; ++i)
             span.varyings[k][i] = tri.varyings[k].at_offset(dx[i], dy) / span.inv_w[i];
     span.y = cy;
     span.front_facing = tri.front_facing;
-    span.lanes = passed;
+    span.lanes = lanes;
     span.varying_planes = tri.varyings.data();
     span.inv_w_plane = &tri.inv_w;
-
-    SpanColors out;
     if constexpr (SpanShader<S>) {
         shader.fragment_span(span, out);
-        out.kept &= passed;
+        out.kept &= lanes;
     } else {
         shade_lanes_one_by_one(shader, span, out);
     }
+}
+
+// Step 3: writes the kept lanes' colours and the object id, and their depths when `depth` is
+// given (the deferred shading of raster/detail/tile_raster.hpp writes depth in its first pass).
+inline void write_span_1x(int x0, int y, const SpanColors& out, const float* depth,
+                          std::uint32_t object_id, const RenderTarget& target) {
+    constexpr int W = span_lanes;
+    const std::size_t first = target.pixel(x0, y);
     if (out.kept == (1u << W) - 1) { // the whole span: straight stores
-        for (int i = 0; i < W; ++i) target.depths[first + std::size_t(i)] = depth[i];
-        for (int i = 0; i < W; ++i) target.object_ids[first + std::size_t(i)] = settings.object_id;
+        if (depth)
+            for (int i = 0; i < W; ++i) target.depths[first + std::size_t(i)] = depth[i];
+        for (int i = 0; i < W; ++i) target.object_ids[first + std::size_t(i)] = object_id;
         for (int i = 0; i < W; ++i)
             target.colors[first + std::size_t(i)] = {out.r[i], out.g[i], out.b[i], out.a[i]};
         return;
@@ -174,10 +189,23 @@ void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
     for (std::uint32_t lanes = out.kept; lanes != 0; lanes &= lanes - 1) {
         const int i = std::countr_zero(lanes);
         const std::size_t pixel = first + std::size_t(i);
-        target.depths[pixel] = depth[i];
+        if (depth) target.depths[pixel] = depth[i];
         target.colors[pixel] = {out.r[i], out.g[i], out.b[i], out.a[i]};
-        target.object_ids[pixel] = settings.object_id;
+        target.object_ids[pixel] = object_id;
     }
+}
+
+// shade_pixel at 1× for a span: the three steps in order.
+template <Shader S, int N>
+void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
+                   std::uint32_t covered, const DrawSettings& settings, const RenderTarget& target,
+                   std::uint64_t& fragments) {
+    float depth[span_lanes];
+    const std::uint32_t passed = test_span_depth_1x(tri, x0, y, covered, target, fragments, depth);
+    if (!passed) return;
+    SpanColors out;
+    shade_span_lanes_1x(shader, tri, x0, y, passed, out);
+    write_span_1x(x0, y, out, depth, settings.object_id, target);
 }
 
 } // namespace brougham::raster

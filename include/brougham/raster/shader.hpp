@@ -18,6 +18,7 @@
 #include <cstring>
 #include <optional>
 #include <type_traits>
+#include <utility>
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -176,6 +177,27 @@ VaryingMask varyings_read_by(const S& shader) {
         return shader.varyings_read();
     else
         return all_varyings;
+}
+
+// Whether the shader may discard a fragment. A `fragment` returning glm::vec4 never does; one
+// returning std::optional may, unless the shader says when with `bool discards() const` (the
+// built-in shaders discard only under an alpha test). It must be true whenever `fragment` can
+// return std::nullopt with the current uniforms: for a draw whose shader never discards, the
+// tiled rasterizer shades each pixel once, after every depth test of the tile
+// (raster/detail/tile_raster.hpp), which gives the same bits only because the last fragment
+// to pass the depth test is then the one that is kept.
+template <Shader S>
+bool may_discard(const S& shader) {
+    if constexpr (std::same_as<decltype(shader.fragment(
+                                   std::declval<const Fragment<typename S::Varyings>&>())),
+                               glm::vec4>)
+        return false;
+    else if constexpr (requires {
+                           { shader.discards() } -> std::same_as<bool>;
+                       })
+        return shader.discards();
+    else
+        return true;
 }
 
 // The span's lanes one at a time through `fragment` (a discarded lane's bit stays clear): the

@@ -64,7 +64,8 @@ template <Shader S, int N>
 class DrawRecord final : public RecordedDraw {
 public:
     DrawRecord(const S& shader, const DrawSettings& settings)
-        : shader_(shader)
+        : RecordedDraw(may_discard(shader))
+        , shader_(shader)
         , settings_(settings) {}
 
     void rasterize(const RangeRecord& range, int tile, TileTask& task) const override {
@@ -72,6 +73,30 @@ public:
         for (const std::uint32_t* t = range.bins.begin(tile); t != range.bins.end(tile); ++t)
             detail::rasterize_in_tile(shader_, triangles[*t], task.rect, settings_, task.target,
                                       task.fragments);
+    }
+    void depth_pass(const RangeRecord& range, int tile, TileTask& task) const override {
+        const SetupTriangle<N>* triangles = range.triangles<SetupTriangle<N>>();
+        for (const std::uint32_t* t = range.bins.begin(tile); t != range.bins.end(tile); ++t)
+            detail::depth_in_tile_1x(triangles[*t], task.next_id++, task.rect, task.target,
+                                     task.winners, task.fragments);
+    }
+    std::uint64_t box_pixels(const RangeRecord& range, int tile,
+                             const TileRect& rect) const override {
+        const SetupTriangle<N>* triangles = range.triangles<SetupTriangle<N>>();
+        std::uint64_t pixels = 0;
+        for (const std::uint32_t* t = range.bins.begin(tile); t != range.bins.end(tile); ++t) {
+            const SetupTriangle<N>& tri = triangles[*t];
+            const int w = std::min(tri.max_x, rect.x1) - std::max(tri.min_x, rect.x0) + 1;
+            const int h = std::min(tri.max_y, rect.y1) - std::max(tri.min_y, rect.y0) + 1;
+            pixels += std::uint64_t(w) * std::uint64_t(h);
+        }
+        return pixels;
+    }
+    void shade_pass(const RangeRecord& range, int tile, TileTask& task) const override {
+        const SetupTriangle<N>* triangles = range.triangles<SetupTriangle<N>>();
+        for (const std::uint32_t* t = range.bins.begin(tile); t != range.bins.end(tile); ++t)
+            detail::shade_won_in_tile_1x(shader_, triangles[*t], task.next_id++, task.rect,
+                                         settings_, task.target, task.winners);
     }
 
 private:

@@ -38,7 +38,8 @@ struct BlinnPhongShader {
     raster::ShadedVertex<Varyings> vertex(const raster::VertexAttributes& in) const {
         return shade_surface_vertex(in, clip_from_object, world_from_object, normal_matrix);
     }
-    raster::VaryingMask varyings_read() const { // the view vector needs the position
+    bool discards() const { return maps.alpha_tested(); } // the cut-out of surface.hpp
+    raster::VaryingMask varyings_read() const {           // the view vector needs the position
         return surface_world_position_read | surface_normal_read | surface_color_read |
                (maps.samples_uv() ? surface_uv_read : 0);
     }

@@ -34,6 +34,7 @@ struct LambertShader {
     raster::ShadedVertex<Varyings> vertex(const raster::VertexAttributes& in) const {
         return shade_surface_vertex(in, clip_from_object, world_from_object, normal_matrix);
     }
+    bool discards() const { return maps.alpha_tested(); } // the cut-out of surface.hpp
     raster::VaryingMask varyings_read() const {
         return surface_normal_read | surface_color_read |
                (maps.samples_uv() ? surface_uv_read : 0) |

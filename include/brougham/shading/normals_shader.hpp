@@ -31,6 +31,7 @@ struct NormalsShader {
         return {clip_from_object * glm::vec4(in.position, 1.0f),
                 {normal_matrix * in.normal, in.uv}};
     }
+    bool discards() const { return maps.alpha_tested(); } // the cut-out of surface.hpp
     raster::VaryingMask varyings_read() const {
         return varying_components(normal_component, 3) |
                (maps.samples_uv() ? varying_components(uv_component, 2) : 0);

@@ -28,6 +28,7 @@ struct UnlitShader {
     raster::ShadedVertex<Varyings> vertex(const raster::VertexAttributes& in) const {
         return {clip_from_object * glm::vec4(in.position, 1.0f), {in.color, in.uv}};
     }
+    bool discards() const { return maps.alpha_tested(); } // the cut-out of surface.hpp
     raster::VaryingMask varyings_read() const {
         return varying_components(color_component, 3) |
                (maps.samples_uv() ? varying_components(uv_component, 2) : 0);

@@ -77,16 +77,36 @@ private:
 // A tile task's view of its tile while the bins for it are rasterized.
 struct TileTask {
     TileRect rect;
-    RenderTarget target; // the tile's own samples (raster/detail/tile_samples.hpp)
+    RenderTarget target;              // the tile's own samples (raster/detail/tile_samples.hpp)
+    std::uint32_t* winners = nullptr; // per pixel, for deferred shading (tile_raster.hpp)
+    std::uint32_t next_id = 0;        // the id of the next triangle a deferred pass takes
     std::uint64_t fragments = 0;
 };
 
 // One recorded draw: whatever rasterizes its triangles inside a tile.
 class RecordedDraw {
 public:
+    explicit RecordedDraw(bool discards)
+        : discards_(discards) {}
     virtual ~RecordedDraw() = default;
+
+    // Whether its shader may discard (may_discard, raster/shader.hpp): then it is rasterized
+    // at once, never deferred.
+    bool discards() const { return discards_; }
+
     // The triangles of `range` binned into tile `tile`, in order, into the tile's samples.
     virtual void rasterize(const RangeRecord& range, int tile, TileTask& task) const = 0;
+    // Deferred shading at 1× (tile_raster.hpp): the first pass over the same triangles (each
+    // takes the id task.next_id++), then the second, started again from the first pass's ids.
+    virtual void depth_pass(const RangeRecord& range, int tile, TileTask& task) const = 0;
+    virtual void shade_pass(const RangeRecord& range, int tile, TileTask& task) const = 0;
+    // The pixels of `rect` that the pixel boxes of the triangles binned into `tile` cover, with
+    // multiplicity: how much overdraw the tile may see.
+    virtual std::uint64_t box_pixels(const RangeRecord& range, int tile,
+                                     const TileRect& rect) const = 0;
+
+private:
+    bool discards_;
 };
 
 class FrameArena {

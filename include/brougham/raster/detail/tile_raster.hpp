@@ -60,21 +60,24 @@ inline std::uint64_t full_block_mask(int columns, int rows) {
 // 8-pixel grid (tiles are 64 wide), so a block row never leaves the tile; they are
 // classified from the edge functions' extremes over their pixel centres, and a partial
 // block gets its 64-bit coverage mask from 8-lane integer rows
-// (raster/detail/block_coverage.hpp). Each block row goes to the pixel stage as spans of
-// span_lanes pixels (shade_span_1x); a span cut short by the frame's right edge goes pixel by
-// pixel. Pixel order only matters within one triangle's fragments, which never overlap, so
-// block and lane order do not change bits.
-template <Shader S, int N>
-void rasterize_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, int tile_x0, int x_lo,
-                          int y_lo, int x_hi, int y_hi, const DrawSettings& settings,
-                          const RenderTarget& target, std::uint64_t& fragments) {
+// (raster/detail/block_coverage.hpp). Calls span(x0, y, mask) for each span of span_lanes
+// pixels of a block row that the triangle covers (bit i of mask for pixel (x0 + i, y), never
+// 0). The target is the tile's own storage, whose rows are the tile's whole width, so a span
+// cut by the frame's right edge still lies in it (its lanes past the edge are never covered).
+// Pixel order only matters within one triangle's fragments, which never overlap, so block and
+// lane order do not change bits.
+template <int N, class Span>
+void for_each_covered_span_1x(const SetupTriangle<N>& tri, const TileRect& tile, int frame_width,
+                              Span&& span) {
     constexpr int block = coverage_block;
+    const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
+    const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
     const TriangleEdges edges = TriangleEdges::of(tri);
-    const int first_bx = tile_x0 + ((x_lo - tile_x0) / block) * block;
+    const int first_bx = tile.x0 + ((x_lo - tile.x0) / block) * block;
     for (int by = y_lo; by <= y_hi; by += block) {
         const int rows = std::min(block, y_hi - by + 1);
         for (int bx = first_bx; bx <= x_hi; bx += block) {
-            const int columns = std::min(block, target.width - bx);
+            const int columns = std::min(block, frame_width - bx);
             // The triangle's own columns of the block: coverage is only evaluated there.
             const int first_column = std::max(x_lo - bx, 0);
             const int last_column = std::min(x_hi - bx, columns - 1);
@@ -88,19 +91,68 @@ void rasterize_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, int tile
             constexpr std::uint32_t span_mask = (1u << span_lanes) - 1;
             for (int row = 0; row < rows; ++row)
                 for (int first = 0; first < block; first += span_lanes) {
-                    const std::uint32_t span = std::uint32_t(mask >> (8 * row + first)) & span_mask;
-                    if (span == 0) continue;
-                    if (first + span_lanes <= columns) {
-                        shade_span_1x(shader, tri, bx + first, by + row, span, settings, target,
-                                      fragments);
-                        continue;
-                    }
-                    for (std::uint32_t bits = span; bits != 0; bits &= bits - 1)
-                        shade_pixel(shader, tri, bx + first + std::countr_zero(bits), by + row, 1u,
-                                    settings, target, fragments);
+                    const std::uint32_t bits = std::uint32_t(mask >> (8 * row + first)) & span_mask;
+                    if (bits != 0) span(bx + first, by + row, bits);
                 }
         }
     }
+}
+
+template <Shader S, int N>
+void rasterize_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, const TileRect& tile,
+                          const DrawSettings& settings, const RenderTarget& target,
+                          std::uint64_t& fragments) {
+    for_each_covered_span_1x(tri, tile, target.width, [&](int x0, int y, std::uint32_t covered) {
+        shade_span_1x(shader, tri, x0, y, covered, settings, target, fragments);
+    });
+}
+
+// Deferred shading at 1×, for a run of draws whose shaders never discard (may_discard in
+// raster/shader.hpp). The first pass takes each triangle in order and does everything the
+// pixel stage does but shade: it counts fragments and overdraw, tests depth and, where a
+// fragment passes, writes its depth and records the triangle's id as the pixel's winner. The
+// second pass takes the same triangles in the same order (the same ids) and shades each at the
+// pixels it won, writing colour and object id. A pixel's last passing fragment is the one
+// whose colour, depth and id the immediate pixel stage leaves, and every triangle's later
+// fragments are nearer, so the winner of the first pass is that fragment: the same bits, with
+// each pixel shaded once however many triangles cover it. Ids only grow within a tile's
+// storage, so a winner left from another tile or an earlier run never matches.
+template <int N>
+void depth_in_tile_1x(const SetupTriangle<N>& tri, std::uint32_t id, const TileRect& tile,
+                      const RenderTarget& target, std::uint32_t* winners,
+                      std::uint64_t& fragments) {
+    for_each_covered_span_1x(tri, tile, target.width, [&](int x0, int y, std::uint32_t covered) {
+        float depth[span_lanes];
+        const std::uint32_t passed =
+            test_span_depth_1x(tri, x0, y, covered, target, fragments, depth);
+        const std::size_t first = target.pixel(x0, y);
+        for (int i = 0; i < span_lanes; ++i)
+            if (passed & (1u << i)) {
+                target.depths[first + std::size_t(i)] = depth[i];
+                winners[first + std::size_t(i)] = id;
+            }
+    });
+}
+
+template <Shader S, int N>
+void shade_won_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, std::uint32_t id,
+                          const TileRect& tile, const DrawSettings& settings,
+                          const RenderTarget& target, const std::uint32_t* winners) {
+    const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
+    const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
+    // Spans on the tile's span grid, as the first pass made them.
+    const int first_x = tile.x0 + ((x_lo - tile.x0) / span_lanes) * span_lanes;
+    for (int y = y_lo; y <= y_hi; ++y)
+        for (int x0 = first_x; x0 <= x_hi; x0 += span_lanes) {
+            const std::size_t first = target.pixel(x0, y);
+            std::uint32_t won = 0;
+            for (int i = 0; i < span_lanes; ++i)
+                won |= std::uint32_t(winners[first + std::size_t(i)] == id) << i;
+            if (won == 0) continue;
+            SpanColors out;
+            shade_span_lanes_1x(shader, tri, x0, y, won, out);
+            write_span_1x(x0, y, out, nullptr, settings.object_id, target);
+        }
 }
 
 // One triangle inside one tile (inclusive pixel bounds), at any sample count.
@@ -112,8 +164,7 @@ void rasterize_in_tile(const S& shader, const SetupTriangle<N>& tri, const TileR
     const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
     const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
     if (target.samples == 1) {
-        rasterize_in_tile_1x(shader, tri, tile.x0, x_lo, y_lo, x_hi, y_hi, settings, target,
-                             fragments);
+        rasterize_in_tile_1x(shader, tri, tile, settings, target, fragments);
         return;
     }
     const std::uint32_t all_samples = (1u << target.samples) - 1;

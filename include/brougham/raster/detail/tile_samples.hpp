@@ -59,10 +59,18 @@ public:
     // The depths as load(…, carry) found them (1× only).
     const float* drawn_since() const { return since_.data(); }
 
+    // Per pixel the id of the triangle that won it in a deferred pass (tile_raster.hpp), laid
+    // out as the view's overdraw; and the first of `count` fresh ids for the next tile: ids
+    // only grow, so an id left by an earlier tile never matches (on wrap-around every winner
+    // is reset first).
+    std::uint32_t* winners() { return winners_.data(); }
+    std::uint32_t take_ids(std::uint64_t count);
+
 private:
     std::vector<glm::vec4> colors_;
     std::vector<float> depths_, since_;
-    std::vector<std::uint32_t> ids_, overdraw_;
+    std::vector<std::uint32_t> ids_, overdraw_, winners_;
+    std::uint32_t next_id_ = 1; // winners_ starts at 0: no id
 };
 
 } // namespace brougham::raster
