@@ -47,15 +47,25 @@ bool is_bare_key(std::string_view segment) {
     });
 }
 
+// An override as messages name it: a text longer than 120 bytes is cut there (a message stays
+// one readable line, and every node an override creates carries this name).
+std::string shortened(const std::string& text) {
+    return text.size() <= 120 ? text : text.substr(0, 120) + "...";
+}
+
 // One override being applied: its text locates every message and every node it creates.
 class Override {
 public:
     explicit Override(const std::string& text)
-        : origin_("--set " + text) {
+        : origin_("--set " + shortened(text)) {
         const std::size_t equals = text.find('=');
         if (equals == std::string::npos || equals == 0)
             fail("expected key.path=value (e.g. camera.fov_y=30)");
         path_ = trimmed(std::string_view(text).substr(0, equals)); // "a.b = 1" reads as "a.b=1"
+        if (std::count(path_.begin(), path_.end(), '.') >= max_toml_nesting)
+            fail("'" + path_.substr(0, 40) + "...' has more than " +
+                 std::to_string(max_toml_nesting) + " segments (brougham allows " +
+                 std::to_string(max_toml_nesting) + " levels of nesting)");
         segments_ = split_key_path(path_);
         for (const std::string& segment : segments_)
             if (!is_bare_key(segment))
@@ -63,6 +73,8 @@ public:
                      "' is not a key path (dotted keys of letters, digits, '_' and '-', "
                      "array indices from 0)");
         value_document_ = parse_located("value = " + text.substr(equals + 1));
+        empty_table_ = parse_located("value = {}");
+        empty_array_ = parse_located("value = []");
     }
 
     void apply(toml::table& document) {
@@ -94,6 +106,9 @@ private:
         try {
             // The guarded order of src/scene/toml_text_guard.hpp: shadow, then the check, then the
             // text.
+            if (first_excess_nesting(text))
+                fail(path_ + ": the value nests more than " + std::to_string(max_toml_nesting) +
+                     " levels deep");
             (void)toml::parse(ascii_shadow(text), std::string_view(origin_));
             if (first_non_ascii_outside_strings(text))
                 fail(path_ + ": a non-ASCII character outside a string (quote text values: " +
@@ -111,14 +126,10 @@ private:
     }
 
     // A new empty table or array located at this override, for what the path creates.
-    toml::table located_table() const {
-        toml::table document = parse_located("value = {}");
-        return std::move(*document.get("value")->as_table());
-    }
-    toml::array located_array() const {
-        toml::table document = parse_located("value = []");
-        return std::move(*document.get("value")->as_array());
-    }
+    // Copies of one parsed node each: the copies share its source path, so a long path
+    // costs its length once, not once per segment.
+    toml::table located_table() const { return *empty_table_.get("value")->as_table(); }
+    toml::array located_array() const { return *empty_array_.get("value")->as_array(); }
 
     // The node at `name`, created when missing: an array when the next segment is an index
     // (`light.0.…` in a scene without lights), else a table.
@@ -173,6 +184,7 @@ private:
     std::string path_;
     std::vector<std::string> segments_;
     toml::table value_document_;
+    toml::table empty_table_, empty_array_;
 };
 
 } // namespace

@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 #include <toml++/toml.h>
 
+#include "brougham/core/file_ledger.hpp"
 #include "brougham/image/image.hpp"
 #include "scene/scene_objects.hpp"
 #include "scene/scene_overrides.hpp"
@@ -230,6 +231,17 @@ GoldenTolerances read_test(const TableReader& root,
 Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
                        Diagnostics& diagnostics, std::span<const std::string> overrides) {
     const std::string name = file.string();
+    text = strip_utf8_bom(text);
+    if (text.size() > max_scene_file_bytes)
+        throw Error(FileLoc{name}, "the scene is " + std::to_string(text.size()) +
+                                       " bytes, more than brougham's " +
+                                       std::to_string(max_scene_file_bytes) + " for a scene");
+    if (const auto excess = first_excess_nesting(text))
+        throw Error(FileLoc{name, excess->at.line, excess->at.column},
+                    "nested more than " + std::to_string(max_toml_nesting) +
+                        " levels deep (table headers, dotted keys, arrays and inline tables "
+                        "count); brougham allows " +
+                        std::to_string(max_toml_nesting));
     toml::table document;
     try {
         // The guarded order of src/scene/toml_text_guard.hpp: shadow, then the check, then the
@@ -263,14 +275,9 @@ Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
 
 Scene parse_scene_file(const std::filesystem::path& file, Diagnostics& diagnostics,
                        std::span<const std::string> overrides) {
-    std::ifstream stream(file, std::ios::binary);
-    if (!stream)
-        throw Error(FileLoc{file.string()},
-                    std::string("cannot open the scene file: ") + std::strerror(errno));
-    std::ostringstream text;
-    text << stream.rdbuf();
-    if (stream.bad()) throw Error(FileLoc{file.string()}, "cannot read the scene file");
-    return parse_scene_text(text.str(), file, diagnostics, overrides);
+    const RegularFile text = read_input(file, "the scene file", "the scene file", diagnostics,
+                                        max_scene_file_bytes);
+    return parse_scene_text(text.bytes, file, diagnostics, overrides);
 }
 
 } // namespace brougham

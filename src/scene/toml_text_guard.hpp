@@ -11,6 +11,15 @@
 //      non-ASCII character outside them is rejected with its location;
 //   3. only then is the real text parsed.
 // No valid scene changes; malformed ones get toml++'s message at the same byte.
+//
+// Before any of that, two more checks, also on the raw text:
+//   - a UTF-8 byte order mark at the start is skipped (strip_utf8_bom), so it neither fails
+//     the ASCII check nor becomes part of the first key;
+//   - nesting is bounded (first_excess_nesting): toml++ builds dotted keys and table headers
+//     into nested tables without a depth limit, and a document nested some ten thousand deep
+//     overflows the stack when the tree is destroyed. The scan is string- and comment-aware
+//     and counts, at every key, the segments of the current table header ([[a.b]] counts one
+//     more for its array), each open array or inline table, and the key's own dotted segments.
 
 #include <optional>
 #include <string>
@@ -29,5 +38,21 @@ std::string ascii_shadow(std::string_view text);
 // Where the first non-ASCII byte outside a string or a comment is, if any. Meaningful for
 // well-formed TOML (step 2 above).
 std::optional<TextPosition> first_non_ascii_outside_strings(std::string_view text);
+
+// The text without a leading UTF-8 byte order mark (EF BB BF), if it has one.
+std::string_view strip_utf8_bom(std::string_view text);
+
+// How deep a scene (or a --set value) may nest, counted as described above. The deepest
+// valid scene key, `[[object.keyframe]]` then `orientation = { axis = [ ... ] }`, counts 6.
+inline constexpr int max_toml_nesting = 32;
+
+struct NestingExcess {
+    TextPosition at; // the key segment or bracket that goes past the limit
+    int depth = 0;
+};
+
+// Where the text first nests deeper than `limit`, if it does.
+std::optional<NestingExcess> first_excess_nesting(std::string_view text,
+                                                  int limit = max_toml_nesting);
 
 } // namespace brougham

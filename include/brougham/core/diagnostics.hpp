@@ -4,12 +4,21 @@
 // Library code reports bad input by throwing brougham::Error (with the location it knows) and
 // tolerable defects through a Diagnostics sink passed in by the caller. There is no global
 // state: the command line owns the sink and decides where messages go.
+//
+// The sink also carries the command's guards on what loading may do, when the command gives
+// them: the ledger of files read and written (file_ledger.hpp), which every loader records
+// its inputs in, and the memory budget (allocation_budget.hpp), which every loader reserves
+// from before a large allocation. Every loader already receives the sink, so the guards reach
+// each of them without a parameter of their own.
 
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace brougham {
+
+class FileLedger;
+class AllocationBudget;
 
 // A position in an input file; line and column are 1-based, 0 when unknown.
 struct FileLoc {
@@ -44,6 +53,14 @@ public:
     void warn(const std::string& message); // no location
 
     bool strict() const { return strict_; }
+
+    // The command's guards (see above); null when the command tracks none.
+    void set_guards(FileLedger* ledger, AllocationBudget* budget) {
+        ledger_ = ledger;
+        budget_ = budget;
+    }
+    FileLedger* ledger() const { return ledger_; }
+    AllocationBudget* budget() const { return budget_; }
     const std::vector<std::string>& warnings() const { return warnings_; }
 
     // Returns the warnings recorded since the last call and forgets them (the CLI prints them
@@ -53,6 +70,8 @@ public:
 private:
     bool strict_;
     std::vector<std::string> warnings_;
+    FileLedger* ledger_ = nullptr;
+    AllocationBudget* budget_ = nullptr;
 };
 
 } // namespace brougham
