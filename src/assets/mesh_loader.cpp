@@ -15,16 +15,21 @@
 #include <tiny_obj_loader.h>
 
 #include "assets/obj_text.hpp"
+#include "brougham/core/file_ledger.hpp"
 
 namespace brougham {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Reads MTL files exactly as tinyobjloader's own reader does (relative to the OBJ's folder),
-// and remembers which file each material came from so that its texture paths resolve
-// relative to that MTL.
-class RecordingMaterialReader final : public tinyobj::MaterialFileReader {
+// Reads the MTL files an OBJ names, relative to the OBJ's folder as tinyobjloader's own reader
+// does, but through read_input (core/file_ledger.hpp): a regular file only, read in full before
+// tinyobjloader parses the bytes (its own reader would open a FIFO and wait forever), recorded
+// in the command's ledger. Remembers which file each material came from so that its texture
+// paths resolve relative to that MTL. A missing MTL stays tinyobjloader's warning (its faces
+// show the checker); one that exists but cannot be read (a FIFO, a folder, no permission) is
+// an Error naming it.
+class RecordingMaterialReader final : public tinyobj::MaterialReader {
 public:
     struct Source {
         std::size_t first = 0, end = 0; // materials [first, end) came from `file`
@@ -32,23 +37,36 @@ public:
         std::string name; // as the `mtllib` line gives it
     };
 
-    explicit RecordingMaterialReader(const fs::path& obj_folder)
-        : MaterialFileReader(obj_folder.string() + '/')
-        , obj_folder_(obj_folder) {}
+    RecordingMaterialReader(const fs::path& obj_folder, const Diagnostics& diagnostics)
+        : obj_folder_(obj_folder)
+        , diagnostics_(diagnostics) {}
 
     bool operator()(const std::string& mtl_name, std::vector<tinyobj::material_t>* materials,
                     std::map<std::string, int>* names, std::string* warn,
                     std::string* err) override {
+        const fs::path file = obj_folder_ / mtl_name;
+        std::error_code ec;
+        if (!fs::exists(file, ec) &&
+            fs::symlink_status(file, ec).type() != fs::file_type::symlink) {
+            if (warn)
+                *warn += "Material file [ " + mtl_name +
+                         " ] not found in a path : " + obj_folder_.string() + "/\n";
+            return false;
+        }
+        RegularFile mtl = read_input(file, "MTL", "a material file the scene uses", diagnostics_);
+        const std::size_t bom = std::string_view(mtl.bytes).starts_with("\xEF\xBB\xBF") ? 3 : 0;
+        std::istringstream stream(mtl.bytes.substr(bom));
         const std::size_t before = materials->size();
-        const bool found = MaterialFileReader::operator()(mtl_name, materials, names, warn, err);
-        if (found) sources.push_back({before, materials->size(), obj_folder_ / mtl_name, mtl_name});
-        return found;
+        tinyobj::LoadMtl(names, materials, &stream, warn, err);
+        sources.push_back({before, materials->size(), file, mtl_name});
+        return true;
     }
 
     std::vector<Source> sources;
 
 private:
     fs::path obj_folder_;
+    const Diagnostics& diagnostics_;
 };
 
 // tinyobjloader's warning text, sorted: the kinds brougham handles itself are counted, the
@@ -205,25 +223,44 @@ struct ObjData {
     TinyobjWarnings warnings;
 };
 
-// Parse: tinyobjloader's LoadObj on a stream we opened ourselves (the same parser as
-// ObjReader::ParseFromFile) over the prepared text (obj_text.hpp), with a material reader that
-// records where materials came from.
-ObjData parse_obj(const fs::path& file) {
+// tinyobjloader's "line N" in a message, counted in the prepared text, as the file's line.
+std::string with_file_lines(const std::string& message, const PreparedObjText& prepared) {
+    if (prepared.expansions.empty()) return message;
+    std::string out;
+    std::size_t i = 0;
+    while (true) {
+        const std::size_t at = message.find("line ", i);
+        if (at == std::string::npos) break;
+        std::size_t digits = at + 5, end = digits;
+        while (end < message.size() && message[end] >= '0' && message[end] <= '9') ++end;
+        out.append(message, i, digits - i);
+        if (end > digits)
+            out +=
+                std::to_string(prepared.file_line(std::stoi(message.substr(digits, end - digits))));
+        i = end;
+    }
+    out.append(message, i, std::string::npos);
+    return out;
+}
+
+// Parse: tinyobjloader's LoadObj on a stream of the prepared text (obj_text.hpp) of the bytes
+// read_input read (the same parser as ObjReader::ParseFromFile), with a material reader that
+// reads MTL files the same way and records where materials came from.
+ObjData parse_obj(const fs::path& file, const Diagnostics& diagnostics) {
     const FileLoc where{file.string()};
     std::error_code ec;
     if (fs::is_directory(file, ec)) throw Error(where, "cannot open OBJ: it is a directory");
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
-        const bool exists = fs::exists(file, ec);
-        throw Error(where, exists ? "cannot open OBJ: permission denied or unreadable"
-                                  : "cannot open OBJ: no such file");
-    }
-    PreparedObjText prepared = prepare_obj_text(
-        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    if (!fs::exists(file, ec) && fs::symlink_status(file, ec).type() != fs::file_type::symlink)
+        throw Error(where, "cannot open OBJ: no such file");
+    PreparedObjText prepared;
+    {
+        const RegularFile bytes = read_input(file, "OBJ", "a mesh the scene uses", diagnostics);
+        prepared = prepare_obj_text(bytes.bytes, file.string(), diagnostics.budget());
+    } // the file's text is freed before tinyobjloader's arrays grow
     std::istringstream stream(std::move(prepared.text));
     fs::path folder = file.parent_path();
     if (folder.empty()) folder = ".";
-    RecordingMaterialReader material_reader(folder);
+    RecordingMaterialReader material_reader(folder, diagnostics);
 
     ObjData data;
     std::string warn, err;
@@ -231,9 +268,9 @@ ObjData parse_obj(const fs::path& file) {
                                      &stream, &material_reader, /*triangulate=*/true,
                                      /*default_vcols_fallback=*/false);
     if (!ok)
-        throw Error(FileLoc{file.string(), line_in_message(err)},
-                    "cannot parse OBJ: " + one_line(err));
-    data.warnings = sort_warnings(warn + err); // err after success holds MTL complaints
+        throw Error(FileLoc{file.string(), prepared.file_line(line_in_message(err))},
+                    "cannot parse OBJ: " + one_line(with_file_lines(err, prepared)));
+    data.warnings = sort_warnings(with_file_lines(warn + err, prepared)); // err after success: MTL
     data.material_sources = std::move(material_reader.sources);
     data.usemtl = std::move(prepared.usemtl);
     if (data.warnings.dropped_polygons > 0)
@@ -500,11 +537,25 @@ std::vector<MaterialRange> material_ranges_of(const std::vector<int>& triangle_m
     return ranges;
 }
 
+Mesh load_obj_checked(const fs::path& file, Diagnostics& diagnostics);
+
 } // namespace
 
 Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
+    try {
+        return load_obj_checked(file, diagnostics);
+    } catch (const std::bad_alloc&) {
+        // The estimate (render/memory_budget.hpp) is reserved before loading; this is the
+        // last line of defence, so the message still names the file.
+        throw Error(FileLoc{file.string()}, "out of memory while loading the OBJ");
+    }
+}
+
+namespace {
+
+Mesh load_obj_checked(const fs::path& file, Diagnostics& diagnostics) {
     const FileLoc where{file.string()};
-    const ObjData data = parse_obj(file);
+    const ObjData data = parse_obj(file, diagnostics);
     const FaceCensus census = count_faces(data, file);
     const AttributeUse use = report_and_choose_attributes(data, census, where, diagnostics);
 
@@ -522,5 +573,7 @@ Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
     if (mesh.indices.empty()) diagnostics.warn(where, "has no faces: the mesh is empty");
     return mesh;
 }
+
+} // namespace
 
 } // namespace brougham

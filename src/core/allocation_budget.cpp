@@ -90,8 +90,7 @@ std::string format_bytes(std::uint64_t bytes) {
     return text;
 }
 
-void AllocationBudget::reserve(std::uint64_t bytes, const FileLoc& where,
-                               const std::string& what) {
+void AllocationBudget::reserve(std::uint64_t bytes, const FileLoc& where, const std::string& what) {
     if (bytes <= left()) {
         used_ += bytes;
         return;

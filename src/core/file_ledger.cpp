@@ -14,8 +14,7 @@ std::optional<FileIdentity> file_identity(const std::filesystem::path& path) {
                         static_cast<std::uint64_t>(info.st_ino)};
 }
 
-FileLedger::Entry FileLedger::entry_of(const std::filesystem::path& path,
-                                       const std::string& role) {
+FileLedger::Entry FileLedger::entry_of(const std::filesystem::path& path, const std::string& role) {
     Entry entry;
     entry.path = path;
     entry.role = role;
@@ -69,8 +68,7 @@ void FileLedger::check_output(const std::filesystem::path& output,
 void FileLedger::check_input(const std::filesystem::path& input, const std::string& what) const {
     if (const Entry* output = output_at(input))
         throw Error(FileLoc{input.string()}, "cannot read " + what + ": it is " + output->role +
-                                                 " this run wrote (" + output->path.string() +
-                                                 ")");
+                                                 " this run wrote (" + output->path.string() + ")");
 }
 
 RegularFile read_input(const std::filesystem::path& path, std::string_view what,

@@ -59,8 +59,9 @@ RegularFile read_regular_file(const std::filesystem::path& path, std::string_vie
     }
     const auto size = static_cast<std::uint64_t>(info.st_size);
     if (size > max_bytes)
-        throw Error(where, prefix + "the file is " + std::to_string(size) + " bytes, more than the " +
-                               std::to_string(max_bytes) + " bytes allowed (the memory budget)");
+        throw Error(where, prefix + "the file is " + std::to_string(size) +
+                               " bytes, more than the " + std::to_string(max_bytes) +
+                               " bytes allowed (the memory budget)");
     RegularFile result;
     result.identity = {static_cast<std::uint64_t>(info.st_dev),
                        static_cast<std::uint64_t>(info.st_ino)};

@@ -275,8 +275,8 @@ Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
 
 Scene parse_scene_file(const std::filesystem::path& file, Diagnostics& diagnostics,
                        std::span<const std::string> overrides) {
-    const RegularFile text = read_input(file, "the scene file", "the scene file", diagnostics,
-                                        max_scene_file_bytes);
+    const RegularFile text =
+        read_input(file, "the scene file", "the scene file", diagnostics, max_scene_file_bytes);
     return parse_scene_text(text.bytes, file, diagnostics, overrides);
 }
 

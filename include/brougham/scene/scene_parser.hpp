@@ -18,8 +18,9 @@ inline constexpr std::size_t max_scene_file_bytes = std::size_t(8) << 20;
 // Parses and validates a scene. The file is read as docs/robustness.md says for every input
 // (a regular file only, recorded in the diagnostics' ledger); a UTF-8 byte order mark is
 // skipped, and text nesting deeper than src/scene/toml_text_guard.hpp allows is an Error at
-// the first key or bracket past the limit, before toml++ sees the text. Throws brougham::Error naming file:line:col and the key for
-// anything invalid; tolerable oddities (a non-unit quaternion) go to `diagnostics`.
+// the first key or bracket past the limit, before toml++ sees the text. Throws brougham::Error
+// naming file:line:col and the key for anything invalid; tolerable oddities (a non-unit quaternion)
+// go to `diagnostics`.
 //
 // `overrides` are `--set` texts, "key.path=value" with a TOML value (`camera.fov_y=30`,
 // `object.0.orientation.angle=45`, `camera.projection="orthographic"`), applied in order to
