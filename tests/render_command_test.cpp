@@ -57,11 +57,22 @@ TEST(RenderCommand, ResumeSkipsFramesAlreadyOnDisk) {
     TempDir dir;
     write_file(dir.path / "spin.toml", spinning_cube_scene(3));
     fs::create_directories(dir.path / "out");
-    write_file(dir.path / "out" / "f_1.png", "keep me");
-    ASSERT_EQ(run_brougham(dir, "render spin.toml -o out/f_%d.png --resume").exit_code, 0);
-    EXPECT_EQ(read_file(dir.path / "out" / "f_1.png"), "keep me");
+    // A whole frame of the right size is kept, whatever it shows: frame 2's image as f_1 stays.
+    ASSERT_EQ(run_brougham(dir, "render spin.toml --frames 1:2 -o out/f_%d.png").exit_code, 0);
+    fs::copy_file(dir.path / "out" / "f_2.png", dir.path / "out" / "f_1.png",
+                  fs::copy_options::overwrite_existing);
+    const std::string kept = read_file(dir.path / "out" / "f_1.png");
+    // A 0-byte frame (a run killed while writing it) is rendered again, with a warning.
+    write_file(dir.path / "out" / "f_2.png", "");
+    const ProcessResult run = run_brougham(dir, "render spin.toml -o out/f_%d.png --resume");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(read_file(dir.path / "out" / "f_1.png"), kept);
     EXPECT_TRUE(fs::exists(dir.path / "out" / "f_0.png"));
-    EXPECT_TRUE(fs::exists(dir.path / "out" / "f_2.png"));
+    EXPECT_GT(fs::file_size(dir.path / "out" / "f_2.png"), 0u);
+    EXPECT_EQ(count_lines_starting(run.err, "brougham: warning: out/f_2.png: --resume: it cannot "
+                                            "be decoded"),
+              1)
+        << run.err;
 }
 
 TEST(RenderCommand, AFullSpinReturnsToTheFirstFrame) {

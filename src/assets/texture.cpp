@@ -6,7 +6,10 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "brougham/core/allocation_budget.hpp"
 #include "brougham/core/diagnostics.hpp"
+#include "brougham/core/file_ledger.hpp"
+#include "brougham/image/image_header.hpp"
 #include "brougham/image/srgb.hpp"
 #include "image/oiio_plugin.hpp"
 
@@ -119,13 +122,39 @@ std::size_t Texture::bytes() const {
     return total;
 }
 
+std::uint64_t texture_bytes(int width, int height, int channels) {
+    const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
+    // The decoded file (at most a float per channel), level 0's RGBA floats and the mip chain
+    // below it (a third more), with a little per level.
+    return pixels * std::uint64_t(channels) * sizeof(float) + pixels * sizeof(glm::vec4) * 4 / 3 +
+           64 * 64;
+}
+
 Texture load_texture(const std::filesystem::path& path, ColorSpace space) {
+    return load_texture(path, space, Diagnostics{});
+}
+
+Texture load_texture(const std::filesystem::path& path, ColorSpace space,
+                     const Diagnostics& guards) {
     const FileLoc where{path.string()};
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-        throw Error(where, std::filesystem::exists(path, ec) ? "cannot read texture: not a file"
-                                                             : "cannot read texture: no such file");
-    const oiio_plugin::TexturePixels file = oiio_plugin::functions().read_texture_pixels(path);
+    const RegularFile bytes = read_input(path, "texture", "a texture the scene uses", guards);
+    AllocationBudget* budget = guards.budget();
+    // The header first: its size (and the file's bytes, held while decoding) is charged to the
+    // budget before anything is decoded; a format without a header here (EXR, TIFF) is checked
+    // by the decoder against what is left, and charged after.
+    const std::optional<ImageHeader> header = probe_image_header(bytes.bytes);
+    auto charge = [&](int w, int h, int channels) {
+        const std::uint64_t needed = texture_bytes(w, h, channels) + bytes.bytes.size();
+        budget->reserve(needed, where,
+                        "the texture (" + std::to_string(w) + "x" + std::to_string(h) + ")");
+        return needed;
+    };
+    std::uint64_t allowed = no_size_limit;
+    if (budget)
+        allowed = header ? charge(header->width, header->height, header->channels) : budget->left();
+    const oiio_plugin::TexturePixels file =
+        oiio_plugin::functions().read_texture_pixels(bytes.bytes, path, allowed);
+    if (budget && !header) charge(file.width, file.height, file.channels);
     const int width = file.width, height = file.height, channels = file.channels;
     const bool is_8bit = file.is_8bit, is_float = file.is_float;
     const std::vector<std::uint8_t>& codes = file.codes;

@@ -22,7 +22,13 @@ std::shared_ptr<const Texture> TextureCache::load(const std::filesystem::path& f
     ++files_read_;
     std::shared_ptr<const Texture> texture;
     try {
-        texture = std::make_shared<const Texture>(load_texture(file, space));
+        texture = std::make_shared<const Texture>(load_texture(file, space, diagnostics));
+    } catch (const std::bad_alloc&) {
+        textures_[slot] = fallback();
+        std::string message = "cannot read texture: out of memory decoding it";
+        if (!diagnostics.strict()) message += " (drawn as a magenta/black checker)";
+        diagnostics.warn(FileLoc{file.string()}, message);
+        return fallback();
     } catch (const Error& error) {
         // Remember the failure first: under --strict warn() throws.
         textures_[slot] = fallback();

@@ -13,8 +13,12 @@
 #include <unistd.h>
 
 #include "brougham/assets/mesh_cache.hpp"
+#include "brougham/core/allocation_budget.hpp"
+#include "brougham/core/file_ledger.hpp"
+#include "brougham/core/stop_request.hpp"
 #include "brougham/frames/frame_render.hpp"
 #include "brougham/frames/frame_sequence.hpp"
+#include "brougham/golden/golden_folder.hpp"
 #include "brougham/image/image_io.hpp"
 #include "brougham/render/memory_budget.hpp"
 #include "brougham/render/scene_renderer.hpp"
@@ -25,6 +29,7 @@
 #include "brougham/views/view.hpp"
 #include "cli/command.hpp"
 #include "cli/render_options.hpp"
+#include "cli/stop_signals.hpp"
 
 namespace brougham::cli {
 
@@ -43,6 +48,7 @@ struct RenderOptions {
     bool resume = false;
     bool strict = false;
     bool stats = false;
+    std::uint64_t memory_limit = 0; // 0: default_memory_limit()
 };
 
 void flush_warnings(Diagnostics& diagnostics) {
@@ -59,7 +65,9 @@ bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
     return std::filesystem::exists(a, ec) && std::filesystem::equivalent(a, b, ec);
 }
 
-// Refuses an output that would overwrite one of the render's inputs.
+// Refuses, before anything is loaded, an output that would overwrite the scene, a mesh or a
+// texture the scene names itself. (After loading, the ledger of every file read, MTL files and
+// their textures among them, is checked again: check_outputs_against.)
 void check_output_is_not_an_input(const std::filesystem::path& output, const Scene& scene) {
     if (same_file(output, scene.file))
         throw Error("-o " + output.string() + ": refusing to overwrite the scene file");
@@ -72,18 +80,13 @@ void check_output_is_not_an_input(const std::filesystem::path& output, const Sce
     }
 }
 
-// Refuses an output inside a golden-image folder: goldens change only through
-// `brougham check --update` (docs/design.md §5), never as a side effect of `render -o`. A folder
-// is a golden folder when it is named `golden_images` (the project's and the README's layout)
-// or holds a `.brougham-golden` marker file (for goldens kept under another name).
+// Refuses an output inside a golden-image folder or below one (golden/golden_folder.hpp):
+// goldens change only through `brougham check --update` (docs/design.md §5), never as a side
+// effect of `render -o`.
 void check_output_is_not_a_golden(const std::filesystem::path& output) {
-    std::error_code ec;
-    const std::filesystem::path folder =
-        std::filesystem::absolute(output, ec).lexically_normal().parent_path();
-    if (folder.filename() == "golden_images" ||
-        std::filesystem::exists(folder / ".brougham-golden", ec))
+    if (const auto folder = golden_folder_containing(output))
         throw Error("-o " + output.string() + ": refusing to write into the golden-image folder '" +
-                    folder.string() + "' (update goldens with `brougham check --update`)");
+                    folder->string() + "' (update goldens with `brougham check --update`)");
 }
 
 void print_stats_json(const RenderOptions& options, const Scene& scene, int threads,
@@ -113,13 +116,6 @@ void print_stats_json(const RenderOptions& options, const Scene& scene, int thre
                                                     {"shadow", s.ms_shadow}};
     for (const auto& [name, value] : draw_stages) stages[name] = value;
     std::cout << j.dump() << std::endl;
-}
-
-// Set by SIGINT: the frame loop stops after the frame being written, so every frame on disk
-// is whole. (A signal handler can only reach a global; this is the command line's only one.)
-volatile std::sig_atomic_t interrupted = 0;
-extern "C" void on_interrupt(int) {
-    interrupted = 1;
 }
 
 // "frame 12/60 [#####     ]" on a terminal; nothing when stderr is not one.
@@ -193,44 +189,77 @@ void check_outputs(const FramePlan& plan, const Scene& scene) {
     check_output_is_not_a_golden(plan.first_output);
 }
 
+// Every output against every file the render has read (core/file_ledger.hpp): by identity, so a
+// hard link or another spelling of an input is refused too.
+void check_outputs_against(const FileLedger& ledger, const FramePlan& plan) {
+    for (const int frame : plan.frames) {
+        const std::filesystem::path output = plan.output_of(frame);
+        ledger.check_output(output, "-o " + output.string());
+    }
+}
+
+// With --resume, an existing frame is kept only when it decodes in full at the render's size;
+// a truncated, empty or wrong-sized file (a run killed mid-copy, another scene's frame) is
+// rendered again.
+bool frame_is_complete(const std::filesystem::path& output, const Scene& scene,
+                       Diagnostics& diagnostics) {
+    std::error_code ec;
+    if (!std::filesystem::exists(output, ec)) return false;
+    std::string why;
+    try {
+        const FloatImage image = read_image(output);
+        if (image.width == scene.image.width && image.height == scene.image.height) return true;
+        why = "it is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+              ", not " + std::to_string(scene.image.width) + "x" +
+              std::to_string(scene.image.height);
+    } catch (const Error& e) {
+        why = "it cannot be decoded (" + e.message() + ")";
+    }
+    diagnostics.warn(FileLoc{output.string()}, "--resume: " + why + "; rendering it again");
+    return false;
+}
+
 struct FramesWritten {
     std::size_t done = 0, skipped = 0; // done includes the skipped ones
     WriteSummary written;
 };
 
-// Draws, resolves and writes each planned frame with one renderer, stopping after the frame
-// being written when SIGINT arrives; phase times accumulate into `ms`.
-FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan, const Scene& scene,
-                            const SceneAssets& assets, raster::DrawStats& stats,
-                            std::map<std::string, double>& ms) {
+// Draws, resolves and writes each planned frame with one renderer; phase times accumulate into
+// `ms`. A stop signal (stop_signals.hpp) is honoured between frames and between a frame's
+// stages by throwing StopRequested: the frame being drawn is abandoned, and every frame on disk
+// is whole. `done` counts the frames finished so far, for the message.
+void render_frames(const RenderOptions& options, const FramePlan& plan, const Scene& scene,
+                   const SceneAssets& assets, raster::DrawStats& stats,
+                   std::map<std::string, double>& ms, Diagnostics& diagnostics,
+                   FramesWritten& result) {
     RenderSettings settings;
     settings.rasterizer = options.rasterizer;
     settings.threads = options.threads;
     const SceneRenderer renderer(settings); // its threads and working memory serve every frame
     Framebuffer fb = make_framebuffer(scene);
     Image image; // reused by every frame
-    FramesWritten result;
     ms["draw"] = ms["resolve"] = ms["write"] = 0;
 
-    interrupted = 0;
-    const auto previous_handler = std::signal(SIGINT, on_interrupt);
+    const StopFlag* stop = &stop_flag();
     const ProgressBar progress(plan.frames.size());
     for (const int frame : plan.frames) {
-        if (interrupted) break;
+        throw_if_stop_requested(stop);
         const std::filesystem::path output = plan.output_of(frame);
-        std::error_code ec;
-        if (options.resume && std::filesystem::exists(output, ec)) {
+        if (options.resume && frame_is_complete(output, scene, diagnostics)) {
             ++result.skipped;
             progress.update(++result.done);
             continue;
         }
+        flush_warnings(diagnostics);
         auto phase = std::chrono::steady_clock::now();
         const Scene posed = draw_frame(options.view, scene, assets, renderer, frame, fb, stats);
         ms["draw"] += ms_since(phase);
+        throw_if_stop_requested(stop); // the frame in progress is abandoned, nothing written
 
         phase = std::chrono::steady_clock::now();
         resolve_frame(fb, posed, image, settings.threads);
         ms["resolve"] += ms_since(phase);
+        throw_if_stop_requested(stop);
 
         phase = std::chrono::steady_clock::now();
         const WriteSummary frame_written =
@@ -239,14 +268,16 @@ FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan,
         ms["write"] += ms_since(phase);
         progress.update(++result.done);
     }
-    std::signal(SIGINT, previous_handler);
-    return result;
 }
 
 int run_render(const RenderOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     std::map<std::string, double> ms;
     Diagnostics diagnostics(options.strict);
+    FileLedger ledger;
+    AllocationBudget budget(options.memory_limit ? options.memory_limit : default_memory_limit());
+    diagnostics.set_guards(&ledger, &budget);
+    const StopSignals signals;
 
     Scene scene = parse_scene_file(options.scene, diagnostics, options.overrides);
     flush_warnings(diagnostics);
@@ -256,27 +287,32 @@ int run_render(const RenderOptions& options) {
     const FramePlan plan = plan_frames(options, scene);
     check_outputs(plan, scene);
     // Before any mesh or framebuffer is allocated (docs/robustness.md).
-    check_memory_budget(scene);
+    check_memory_budget(scene, budget);
 
-    MeshCache cache;
-    const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
-    check_view_attributes(options.view, scene, assets, diagnostics);
-    flush_warnings(diagnostics);
-    ms["parse_load"] = ms_since(start);
+    FramesWritten result;
+    try {
+        MeshCache cache;
+        const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
+        check_view_attributes(options.view, scene, assets, diagnostics);
+        flush_warnings(diagnostics);
+        check_outputs_against(ledger, plan);
+        ms["parse_load"] = ms_since(start);
 
-    raster::DrawStats stats;
-    const FramesWritten result = render_frames(options, plan, scene, assets, stats, ms);
-    ms["total"] = ms_since(start);
-    if (options.stats) {
-        const int threads = options.rasterizer == RasterizerKind::reference
-                                ? 1
-                                : rasterizer_thread_count(options.threads);
-        print_stats_json(options, scene, threads, stats, result.written.nan_components, ms);
-    }
-    if (interrupted) {
-        print_error("interrupted after " + std::to_string(result.done - result.skipped) +
-                    " frame(s); every frame written is complete");
-        return 130;
+        raster::DrawStats stats;
+        render_frames(options, plan, scene, assets, stats, ms, diagnostics, result);
+        flush_warnings(diagnostics);
+        ms["total"] = ms_since(start);
+        if (options.stats) {
+            const int threads = options.rasterizer == RasterizerKind::reference
+                                    ? 1
+                                    : rasterizer_thread_count(options.threads);
+            print_stats_json(options, scene, threads, stats, result.written.nan_components, ms);
+        }
+    } catch (const StopRequested& stop) {
+        flush_warnings(diagnostics);
+        die_by_signal(stop.signal, "stopped by " + signal_name(stop.signal) + " after " +
+                                       std::to_string(result.done - result.skipped) +
+                                       " frame(s); every frame written is complete");
     }
     return 0;
 }
@@ -312,7 +348,10 @@ Subcommand add_render_command(CLI::App& app) {
                     "pattern such as out/frame_%04d.png");
     sub->add_option("--shard", options->shard,
                     "Render every n-th frame of the range starting at the i-th: i/n");
-    sub->add_flag("--resume", options->resume, "Skip frames whose output file already exists");
+    sub->add_flag("--resume", options->resume,
+                  "Skip frames already written in full (a truncated or wrong-sized one is "
+                  "rendered again)");
+    add_memory_limit_option(sub, options->memory_limit);
     sub->add_flag("--strict", options->strict, "Treat warnings as errors");
     sub->add_flag("--stats", options->stats, "Print one JSON line of counts and timings");
     return {sub, [options] { return run_render(*options); }};

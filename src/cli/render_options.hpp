@@ -3,10 +3,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "brougham/core/allocation_budget.hpp"
 #include "brougham/image/image.hpp"
 #include "brougham/render/scene_renderer.hpp"
 #include "brougham/scene/scene.hpp"
@@ -31,6 +33,23 @@ inline void add_rasterizer_option(CLI::App* sub, RasterizerKind& rasterizer) {
     sub->add_option("--rasterizer", rasterizer,
                     "tiled (default, parallel) or reference (the scalar oracle)")
         ->transform(CLI::CheckedTransformer(rasterizers, CLI::ignore_case));
+}
+
+// --memory-limit SIZE (2G, 512M, 1.5GiB, bytes): the memory budget of the command
+// (core/allocation_budget.hpp); 0 keeps the default, the smaller of 8 GiB and the cgroup's.
+inline void add_memory_limit_option(CLI::App* sub, std::uint64_t& limit) {
+    sub->add_option_function<std::string>(
+           "--memory-limit",
+           [&limit](const std::string& text) {
+               const auto bytes = parse_memory_size(text);
+               if (!bytes)
+                   throw CLI::ValidationError("--memory-limit",
+                                              "'" + text + "' is not a size (e.g. 2G, 512M)");
+               limit = *bytes;
+           },
+           "Memory budget for what the input asks for (default: the smaller of 8G and the "
+           "cgroup's memory.max)")
+        ->type_name("SIZE");
 }
 
 inline void add_set_option(CLI::App* sub, std::vector<std::string>& overrides) {

@@ -50,9 +50,16 @@ struct Functions {
     WriteSummary (*write_exr)(const Image&, const std::filesystem::path&);
     WriteSummary (*write_rgb)(const Image&, const std::filesystem::path&, formats::RgbStorage);
     void (*write_float_image)(const FloatImage&, const std::filesystem::path&);
-    FloatImage (*read_image)(const std::filesystem::path&);
-    // Throws Error("<path>: cannot read texture: …").
-    TexturePixels (*read_texture_pixels)(const std::filesystem::path&);
+    // Decodes `bytes`, the content of the file `path` names (read and checked by brougham_core,
+    // core/regular_file.hpp), through an in-memory IOProxy; OpenImageIO never opens the path.
+    // The decoded pixels may take at most `max_bytes`: the header is checked before anything is
+    // allocated. What the libraries print to stderr while decoding is part of the message.
+    FloatImage (*read_image)(const std::string& bytes, const std::filesystem::path& path,
+                             std::uint64_t max_bytes);
+    // The same for a texture. Throws Error("<path>: cannot read texture: …").
+    TexturePixels (*read_texture_pixels)(const std::string& bytes,
+                                         const std::filesystem::path& path,
+                                         std::uint64_t max_bytes);
     CompareStats (*compare)(const float* a, const float* b, int width, int height, int channels,
                             float fail, float warn);
     // OIIO's ImageBufAlgo::color_map of w×h values in [0, 1] into rgb (3 floats per pixel);
@@ -66,7 +73,10 @@ struct Functions {
 const Functions& functions();
 
 // In the module (src/oiio_plugin/oiio_texture_pixels.cpp, oiio_image_algorithms.cpp).
-TexturePixels read_texture_pixels(const std::filesystem::path& path);
+TexturePixels read_texture_pixels(const std::string& bytes, const std::filesystem::path& path,
+                                  std::uint64_t max_bytes);
+FloatImage read_image_bytes(const std::string& bytes, const std::filesystem::path& path,
+                            std::uint64_t max_bytes);
 CompareStats compare(const float* a, const float* b, int width, int height, int channels,
                      float fail, float warn);
 bool color_map(const float* values, int width, int height, const std::string& map, float* rgb,

@@ -8,7 +8,9 @@
 #include <system_error>
 #include <vector>
 
+#include "brougham/core/allocation_budget.hpp"
 #include "brougham/core/diagnostics.hpp"
+#include "brougham/core/file_ledger.hpp"
 #include "image/oiio_plugin.hpp"
 
 namespace brougham {
@@ -83,7 +85,14 @@ void write_oiio_float_image(const FloatImage& image, const std::filesystem::path
 } // namespace formats
 
 FloatImage read_image(const std::filesystem::path& path) {
-    return oiio_plugin::functions().read_image(path);
+    return read_image(path, Diagnostics{});
+}
+
+FloatImage read_image(const std::filesystem::path& path, const Diagnostics& guards) {
+    const RegularFile file = read_input(path, "the image", "an input image", guards);
+    const AllocationBudget* budget = guards.budget();
+    return oiio_plugin::functions().read_image(file.bytes, path,
+                                               budget ? budget->left() : no_size_limit);
 }
 
 } // namespace brougham

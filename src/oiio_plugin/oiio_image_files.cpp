@@ -13,6 +13,8 @@
 #include "brougham/core/version.hpp"
 #include "brougham/image/image_io.hpp"
 #include "image/image_file_formats.hpp"
+#include "image/oiio_plugin.hpp"
+#include "oiio_plugin/oiio_memory_input.hpp"
 
 namespace brougham {
 
@@ -169,15 +171,16 @@ void write_oiio_float_image(const FloatImage& image, const std::filesystem::path
 
 } // namespace formats
 
-FloatImage read_image(const std::filesystem::path& path) {
-    const FileLoc where{path.string()};
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw Error(where, "no such file");
-    if (std::filesystem::is_directory(path, ec)) throw Error(where, "is a folder, not an image");
+namespace oiio_plugin {
 
-    std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path.string());
+FloatImage read_image_bytes(const std::string& bytes, const std::filesystem::path& path,
+                            std::uint64_t max_bytes) {
+    const FileLoc where{path.string()};
+    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+    StderrCapture library_lines;
+    std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path.string(), nullptr, &memory);
     if (!in) {
-        std::string reason = OIIO::geterror();
+        std::string reason = with_library_lines(OIIO::geterror(), library_lines.text());
         if (reason.empty()) reason = "not an image OpenImageIO can read";
         throw Error(where, "cannot read: " + reason);
     }
@@ -193,14 +196,22 @@ FloatImage read_image(const std::filesystem::path& path) {
     if (image.pixel_count() > max_read_values / image.channel_count())
         throw Error(where, "image too large to compare (" + std::to_string(spec.width) + "x" +
                                std::to_string(spec.height) + ")");
+    const std::uint64_t needed = image.pixel_count() * image.channel_count() * sizeof(float);
+    if (needed > max_bytes)
+        throw Error(where, "cannot read: its " + std::to_string(spec.width) + "x" +
+                               std::to_string(spec.height) + " pixels need " +
+                               std::to_string(needed) + " bytes, more than the " +
+                               std::to_string(max_bytes) + " left of the memory budget");
     image.values.resize(image.pixel_count() * image.channel_count());
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.values.data())) {
-        std::string reason = in->geterror();
+        std::string reason = with_library_lines(in->geterror(), library_lines.text());
         if (reason.empty()) reason = "read failed";
         throw Error(where, "cannot read: " + reason);
     }
     in->close();
     return image;
 }
+
+} // namespace oiio_plugin
 
 } // namespace brougham

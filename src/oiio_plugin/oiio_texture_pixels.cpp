@@ -7,36 +7,36 @@
 
 #include "brougham/core/diagnostics.hpp"
 #include "image/oiio_plugin.hpp"
+#include "oiio_plugin/oiio_memory_input.hpp"
 
 namespace brougham::oiio_plugin {
 
-namespace {
-
-std::string one_line(std::string reason) {
-    for (char& c : reason)
-        if (c == '\n') c = ' ';
-    return reason;
-}
-
-} // namespace
-
-TexturePixels read_texture_pixels(const std::filesystem::path& path) {
+TexturePixels read_texture_pixels(const std::string& bytes, const std::filesystem::path& path,
+                                  std::uint64_t max_bytes) {
     const FileLoc where{path.string()};
-    auto input = OIIO::ImageInput::open(path.string());
+    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+    StderrCapture library_lines;
+    auto input = OIIO::ImageInput::open(path.string(), nullptr, &memory);
     if (!input) {
-        const std::string reason = one_line(OIIO::geterror());
+        const std::string reason = with_library_lines(OIIO::geterror(), library_lines.text());
         throw Error(where, "cannot read texture: " + (reason.empty() ? "unknown format" : reason));
     }
     const OIIO::ImageSpec spec = input->spec();
     TexturePixels pixels;
     pixels.width = spec.width, pixels.height = spec.height, pixels.channels = spec.nchannels;
     if (pixels.width < 1 || pixels.height < 1 || pixels.channels < 1 || pixels.width > 65536 ||
-        pixels.height > 65536)
+        pixels.height > 65536 || pixels.channels > 64)
         throw Error(where, "cannot read texture: unsupported size");
     pixels.is_8bit = spec.format == OIIO::TypeDesc::UINT8;
     pixels.is_float = spec.format.is_floating_point();
     const std::size_t count =
         std::size_t(pixels.width) * std::size_t(pixels.height) * std::size_t(pixels.channels);
+    const std::uint64_t needed = std::uint64_t(count) * (pixels.is_8bit ? 1 : sizeof(float));
+    if (needed > max_bytes)
+        throw Error(where, "cannot read texture: its " + std::to_string(pixels.width) + "x" +
+                               std::to_string(pixels.height) + " pixels need " +
+                               std::to_string(needed) + " bytes, more than the " +
+                               std::to_string(max_bytes) + " left of the memory budget");
     bool ok;
     if (pixels.is_8bit) {
         pixels.codes.resize(count);
@@ -48,7 +48,7 @@ TexturePixels read_texture_pixels(const std::filesystem::path& path) {
                                pixels.values.data());
     }
     if (!ok) {
-        const std::string reason = one_line(input->geterror());
+        const std::string reason = with_library_lines(input->geterror(), library_lines.text());
         throw Error(where, "cannot read texture: " + (reason.empty() ? "corrupt file" : reason));
     }
     return pixels;

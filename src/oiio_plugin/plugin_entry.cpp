@@ -9,7 +9,7 @@ brougham_oiio_plugin_v1() {
     static const brougham::oiio_plugin::Functions table{formats::write_exr,
                                                         formats::write_oiio_rgb,
                                                         formats::write_oiio_float_image,
-                                                        brougham::read_image,
+                                                        brougham::oiio_plugin::read_image_bytes,
                                                         brougham::oiio_plugin::read_texture_pixels,
                                                         brougham::oiio_plugin::compare,
                                                         brougham::oiio_plugin::color_map};

@@ -53,15 +53,23 @@ MemoryEstimate estimate_render_memory(const Scene& scene) {
 }
 
 void check_memory_budget(const Scene& scene) {
+    AllocationBudget budget(memory_budget_bytes);
+    check_memory_budget(scene, budget);
+}
+
+void check_memory_budget(const Scene& scene, AllocationBudget& budget) {
     const MemoryEstimate estimate = estimate_render_memory(scene);
-    if (estimate.total() <= memory_budget_bytes) return;
+    if (estimate.total() <= budget.left()) {
+        budget.reserve(estimate.total(), FileLoc{scene.file.string()}, "the render");
+        return;
+    }
     throw Error(FileLoc{scene.file.string()},
                 "the render needs about " + gib(estimate.total()) + " (framebuffer " +
                     std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
                     " at " + std::to_string(scene.image.samples) + " sample(s): " +
                     gib(estimate.framebuffer) + ", meshes: " + gib(estimate.meshes) +
                     (estimate.shadow_maps ? ", shadow maps: " + gib(estimate.shadow_maps) : "") +
-                    "), more than brougham's " + gib(memory_budget_bytes) +
+                    "), more than brougham's " + gib(budget.limit()) +
                     " budget; lower [image] width/height or samples, or use smaller meshes");
 }
 

@@ -19,6 +19,7 @@
 // the same bits in both rasterizers.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
@@ -26,6 +27,7 @@
 #include <glm/vec4.hpp>
 
 #include "brougham/assets/wrap_mode.hpp"
+#include "brougham/core/diagnostics.hpp"
 
 namespace brougham {
 
@@ -86,7 +88,17 @@ private:
 // (8-bit and 16-bit files, whose values are sRGB-encoded; float files such as EXR are already
 // linear and are not decoded). Colour space mask copies the first channel into alpha when the
 // file has no alpha channel. Throws brougham::Error("<path>: <reason>") when the file is
-// missing, unreadable or not an image.
+// missing, not a regular file, unreadable or not an image.
+//
+// The file is read as every input is (core/file_ledger.hpp, read_input) and decoded from those
+// bytes. With `guards` carrying a memory budget, the size the header declares
+// (image/image_header.hpp) is charged before any pixel is decoded, with the mip chain
+// (texture_bytes); one that does not fit is an Error naming the file and the figures.
 Texture load_texture(const std::filesystem::path& path, ColorSpace space);
+Texture load_texture(const std::filesystem::path& path, ColorSpace space,
+                     const Diagnostics& guards);
+
+// What load_texture may hold at once for a width × height texture of `channels` channels.
+std::uint64_t texture_bytes(int width, int height, int channels);
 
 } // namespace brougham

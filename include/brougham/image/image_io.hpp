@@ -25,6 +25,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "brougham/core/diagnostics.hpp"
 #include "brougham/image/image.hpp"
 #include "brougham/image/srgb.hpp"
 
@@ -83,8 +84,11 @@ struct FloatImage {
 };
 
 // Reads the first subimage of any file OpenImageIO can read. Throws Error("<path>: <reason>")
-// when it cannot (missing, unreadable, corrupt, unknown format).
+// when it cannot (missing, not a regular file, unreadable, corrupt, unknown format). The file
+// is read as every input is (core/file_ledger.hpp, read_input): with `guards`, it is recorded
+// in their ledger as "an input image" and its pixels must fit their memory budget.
 FloatImage read_image(const std::filesystem::path& path);
+FloatImage read_image(const std::filesystem::path& path, const Diagnostics& guards);
 
 // Writes a FloatImage as it is: .png → 8-bit raw round(255·v) (1, 2, 3 or 4 channels); any
 // other extension OpenImageIO writes → float where the format allows, else 8-bit raw.

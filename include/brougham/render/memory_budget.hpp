@@ -17,13 +17,15 @@
 #include <cstdint>
 #include <filesystem>
 
+#include "brougham/core/allocation_budget.hpp"
 #include "brougham/scene/scene.hpp"
 
 namespace brougham {
 
 // 8 GiB: a whole 4× MSAA 4K frame (3840×2160, ~1 GiB) many times over, and below what the
-// CI machines and a student laptop have. A constant, not an option, so a scene that renders
-// on one machine renders (or is refused) the same way on every other.
+// CI machines and a student laptop have. The commands' default budget is this or the cgroup's
+// memory.max, whichever is smaller, and --memory-limit sets another
+// (core/allocation_budget.hpp, default_memory_limit).
 inline constexpr std::uint64_t memory_budget_bytes = std::uint64_t(8) << 30;
 
 inline constexpr std::uint64_t image_bytes_per_pixel = 12 + 4 + 4 + 4;
@@ -47,5 +49,10 @@ MemoryEstimate estimate_render_memory(const Scene& scene);
 // Throws Error("<scene file>: ...") naming both parts of the estimate, the budget and what to
 // change when estimate_render_memory(scene) exceeds memory_budget_bytes.
 void check_memory_budget(const Scene& scene);
+
+// The same against `budget` (core/allocation_budget.hpp; the command's --memory-limit), which
+// the estimate is then charged to, so that what loading reserves later (each texture from its
+// header, a large polygon's triangles) comes on top of it.
+void check_memory_budget(const Scene& scene, AllocationBudget& budget);
 
 } // namespace brougham
