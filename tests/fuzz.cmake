@@ -46,11 +46,19 @@ if(BROUGHAM_FUZZ)
     endif()
     # -rss_limit_mb: an input that makes the code allocate gigabytes is a finding too (the
     # resource limits of docs/robustness.md); -timeout: one input taking seconds is a hang.
+    # The text targets get a dictionary of their format's tokens (tests/fuzz/dict/) and inputs
+    # long enough to nest past the text guard's limit or hold a face of a few hundred corners.
+    set(dictionary_options)
+    if(target STREQUAL "scene" OR target STREQUAL "overrides")
+      set(dictionary_options -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/dict/scene.dict -max_len=16384)
+    elseif(target STREQUAL "obj")
+      set(dictionary_options -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/dict/obj.dict -max_len=16384)
+    endif()
     file(MAKE_DIRECTORY ${work_corpus} ${artifacts})
     add_test(NAME fuzz_${target}
              COMMAND $<TARGET_FILE:fuzz_${target}> -max_total_time=${BROUGHAM_FUZZ_SECONDS}
                      -runs=${BROUGHAM_FUZZ_RUNS} -seed=${BROUGHAM_FUZZ_SEED}
-                     -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+                     -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 ${dictionary_options}
                      -artifact_prefix=${artifacts}/ ${work_corpus} ${seeds})
     math(EXPR ctest_timeout "${BROUGHAM_FUZZ_SECONDS} + 120")
     set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz TIMEOUT ${ctest_timeout}

@@ -110,11 +110,13 @@ TEST(CheckFrames, EachListedFrameIsTheSequenceRenderersFrameByteForByte) {
     EXPECT_NE(read_file(f.frame_golden(0)), read_file(f.frame_golden(5)));
     EXPECT_NE(read_file(f.frame_golden(5)), read_file(f.frame_golden(11)));
 
-    // An EXR golden of a frame is compared too.
+    // An EXR golden of a frame is compared too (rendered beside the golden folder, which
+    // --update marked and `render` therefore refuses, then copied in).
     ASSERT_EQ(run_brougham(f.dir, "render " + quoted(f.scene) + " --frames 5:5 -o " +
-                                      quoted(f.frame_golden(5, ".exr")))
+                                      quoted(f.dir.path / "anim.5.exr"))
                   .exit_code,
               0);
+    fs::copy_file(f.dir.path / "anim.5.exr", f.frame_golden(5, ".exr"));
     const ProcessResult run = run_brougham(f.dir, "check " + f.args());
     EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
     EXPECT_EQ(count_lines_starting(run.out, "PASS  anim.0: identical to "), 1) << run.out;

@@ -111,9 +111,11 @@ TEST(CheckCommand, AChangedSceneFailsAndLeavesTheNewImageADiffAndAReportNamingIt
 
 TEST(CheckCommand, AnExrGoldenIsComparedToo) {
     CheckFixture f({}, {"kept"});
+    // `render` refuses the golden folder (--update marked it): render beside it, then copy.
     ProcessResult run = run_brougham(f.dir, "render " + quoted(f.scenes / "kept.toml") + " -o " +
-                                                quoted(f.golden / "kept.exr"));
+                                                quoted(f.dir.path / "kept.exr"));
     ASSERT_EQ(run.exit_code, 0) << run.err;
+    fs::copy_file(f.dir.path / "kept.exr", f.golden / "kept.exr");
     run = run_brougham(f.dir, "check " + f.args());
     EXPECT_EQ(run.exit_code, 0) << run.out;
     EXPECT_EQ(count_lines_starting(run.out, "PASS  kept: identical"), 2) << run.out;

@@ -364,7 +364,7 @@ TEST(MaterialRanges, FacesOfAnUndefinedUsemtlShowTheCheckerAndTheOthersTheirMate
     EXPECT_GT(magenta, 32);
     EXPECT_GT(black, 32);
 
-    // --strict: loading the scene's assets fails, naming the OBJ's line.
+    // --strict: loading the scene's assets fails, naming the OBJ's line and the object.
     Diagnostics strict(true);
     const Scene scene = parse_scene_text(unlit_scene(""), dir / "scene.toml", strict);
     MeshCache meshes;
@@ -374,7 +374,9 @@ TEST(MaterialRanges, FacesOfAnUndefinedUsemtlShowTheCheckerAndTheOthersTheirMate
     } catch (const Error& e) {
         EXPECT_EQ(std::string(e.what()),
                   (dir / "two.obj").string() +
-                      ":13: usemtl 'nope': no such material in two.mtl (an error under --strict)");
+                      ":13: usemtl 'nope': no such material in two.mtl (an error under --strict)"
+                      "; named by object.0.mesh at " +
+                      (dir / "scene.toml").string() + ":10:8");
     }
 }
 

@@ -156,6 +156,7 @@ TEST(RenderCommand, UndefinedUsemtlWarnsWithItsLineAndIsAnErrorUnderStrict) {
     EXPECT_EQ(strict.exit_code, 1);
     EXPECT_EQ(strict.err,
               "brougham: error: " + where +
-                  "no such material (no MTL file was read) (an error under --strict)\n");
+                  "no such material (no MTL file was read) (an error under --strict); named by "
+                  "object.0.mesh at m.toml:5:8\n");
     EXPECT_EQ(dir.entries(), (std::vector<std::string>{"m.obj", "m.toml"}));
 }

@@ -11,10 +11,13 @@
 
 #include "brougham/core/atomic_file.hpp"
 #include "brougham/core/diagnostics.hpp"
+#include "brougham/core/file_ledger.hpp"
 #include "brougham/golden/check_report.hpp"
 #include "brougham/golden/golden_check.hpp"
+#include "brougham/golden/golden_folder.hpp"
 #include "cli/command.hpp"
 #include "cli/render_options.hpp"
+#include "cli/stop_signals.hpp"
 
 namespace brougham::cli {
 
@@ -31,6 +34,7 @@ struct CheckOptions {
     fs::path report_dir = "check-report";
     bool update = false;
     int threads = 0;
+    std::uint64_t memory_limit = 0; // 0: default_memory_limit()
 };
 
 constexpr const char* footer =
@@ -122,20 +126,33 @@ int run_check(const CheckOptions& o) {
         print_error("--report " + o.report_dir.string() + ": must not be the golden folder");
         return exit_usage;
     }
+    // Nor inside it or any other golden folder (golden/golden_folder.hpp).
+    if (const auto golden = golden_folder_containing(o.report_dir / "index.html", o.golden_dir)) {
+        print_error("--report " + o.report_dir.string() +
+                    ": refusing to write into the golden-image folder '" + golden->string() + "'");
+        return exit_usage;
+    }
     std::vector<fs::path> scenes;
     try {
         scenes = expand_scene_arguments(o.scenes);
         prepare_report_folder(o.report_dir);
+        // --update marks the folder it writes goldens to, so every command knows it for one.
+        if (o.update) mark_golden_folder(o.golden_dir);
     } catch (const Error& e) {
         print_error(e.what());
         return exit_file_error;
     }
+    FileLedger ledger;
+    const StopSignals signals;
 
     GoldenCheckOptions options;
     options.golden_dir = o.golden_dir;
     options.report_dir = o.report_dir;
     options.threads = o.threads;
     options.update = o.update;
+    options.ledger = &ledger;
+    options.memory_limit = o.memory_limit;
+    options.stop = &stop_flag();
     if (stderr_is_terminal())
         options.progress = [](std::size_t i, std::size_t total, const std::string& stem) {
             if (i < total)
@@ -143,7 +160,14 @@ int run_check(const CheckOptions& o) {
             else
                 std::cerr << "\r\033[K" << std::flush;
         };
-    const GoldenCheckRun run = run_golden_check(scenes, options);
+    GoldenCheckRun run;
+    try {
+        run = run_golden_check(scenes, options);
+    } catch (const StopRequested& stop) {
+        if (stderr_is_terminal()) std::cerr << "\r\033[K" << std::flush;
+        die_by_signal(stop.signal, "stopped by " + signal_name(stop.signal) +
+                                       "; no report written (the previous one, if any, is kept)");
+    }
 
     for (const SceneCheck& s : run.scenes) print_scene_lines(s);
     for (const fs::path& orphan : run.orphans)
@@ -155,6 +179,8 @@ int run_check(const CheckOptions& o) {
     context.threads = o.threads;
     context.update = o.update;
     try {
+        for (const char* name : {"index.html", "junit.xml"})
+            ledger.check_output(o.report_dir / name, (o.report_dir / name).string());
         const fs::path page = write_check_report(run, context, o.report_dir);
         std::cout << "check: " << summary(run) << "; report " << page.string() << std::endl;
     } catch (const Error& e) {
@@ -183,6 +209,7 @@ Subcommand add_check_command(CLI::App& app) {
                     "Report folder: index.html, junit.xml, new images of failing scenes")
         ->capture_default_str();
     add_threads_option(sub, options->threads);
+    add_memory_limit_option(sub, options->memory_limit);
     sub->footer(footer);
     return {sub, [options] { return run_check(*options); }};
 }

@@ -6,10 +6,14 @@
 #include <memory>
 #include <string>
 
+#include "brougham/core/allocation_budget.hpp"
 #include "brougham/core/diagnostics.hpp"
+#include "brougham/core/file_ledger.hpp"
+#include "brougham/golden/golden_folder.hpp"
 #include "brougham/golden/image_compare.hpp"
 #include "brougham/image/image_io.hpp"
 #include "cli/command.hpp"
+#include "cli/render_options.hpp"
 
 namespace brougham::cli {
 
@@ -21,6 +25,7 @@ struct CompareOptions {
     CompareThresholds thresholds;
     std::filesystem::path diff_path;
     bool json = false;
+    std::uint64_t memory_limit = 0; // 0: default_memory_limit()
 };
 
 constexpr const char* decision_table = R"(Decision table (exit code: verdict):
@@ -73,9 +78,19 @@ void print_text(const CompareOptions& o, const CompareResult& r) {
 int run_compare(const CompareOptions& o) {
     CompareResult result;
     FloatImage new_image, reference;
+    // Both inputs read as every input is (regular files, bounded by the budget) and recorded,
+    // so that --diff can never name one of them.
+    FileLedger ledger;
+    AllocationBudget budget(o.memory_limit ? o.memory_limit : default_memory_limit());
+    Diagnostics guards;
+    guards.set_guards(&ledger, &budget);
     try {
-        new_image = read_image(o.new_path);
-        reference = read_image(o.reference_path);
+        new_image = read_image(o.new_path, guards);
+        budget.reserve(new_image.values.size() * sizeof(float), FileLoc{o.new_path.string()},
+                       "the image");
+        reference = read_image(o.reference_path, guards);
+        budget.reserve(reference.values.size() * sizeof(float),
+                       FileLoc{o.reference_path.string()}, "the image");
         result = compare_images(new_image, reference, o.thresholds);
     } catch (const Error& e) {
         result.verdict = Verdict::file_error;
@@ -88,6 +103,11 @@ int run_compare(const CompareOptions& o) {
     if (!o.diff_path.empty() && result.verdict != Verdict::file_error &&
         result.verdict != Verdict::mismatch) {
         try {
+            const std::string prefix = "--diff " + o.diff_path.string();
+            ledger.check_output(o.diff_path, prefix);
+            if (const auto golden = golden_folder_containing(o.diff_path))
+                throw Error(prefix + ": refusing to write into the golden-image folder '" +
+                            golden->string() + "'");
             HeatmapOptions heatmap;
             if (o.thresholds.hard_fail > 0) heatmap.full_scale = o.thresholds.hard_fail;
             write_heatmap(new_image, reference, o.diff_path, heatmap);
@@ -134,6 +154,7 @@ Subcommand add_compare_command(CLI::App& app) {
     sub->add_option("--diff", options->diff_path,
                     "Write a difference heatmap here (.png, .exr, ...; written atomically)");
     sub->add_flag("--json", options->json, "Print the result as one JSON object");
+    add_memory_limit_option(sub, options->memory_limit);
     sub->footer(decision_table);
     return {sub, [options] { return run_compare(*options); }};
 }

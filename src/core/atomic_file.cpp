@@ -49,13 +49,25 @@ AtomicFile::AtomicFile(std::filesystem::path target)
     std::random_device entropy;
     std::uniform_int_distribution<unsigned> digit(0, 35);
     const char* alphabet = "0123456789abcdefghijklmnopqrstuvwxyz";
+    // The name stays within NAME_MAX (255 bytes) for any legal target name: a long stem is cut
+    // (at a UTF-8 character boundary), and an "extension" too long to name a format is left out.
+    std::string stem = target_.stem().string();
+    std::string extension = target_.extension().string();
+    if (extension.size() > 32) extension.clear();
+    const std::size_t fixed = 1 + 1 + 8 + 4 + extension.size(); // ".", ".", random, ".tmp"
+    if (stem.size() + fixed > 255) {
+        stem.resize(255 - fixed);
+        while (!stem.empty() && (static_cast<unsigned char>(stem.back()) & 0xC0) == 0x80)
+            stem.pop_back();
+        if (!stem.empty() && static_cast<unsigned char>(stem.back()) >= 0xC0) stem.pop_back();
+    }
     for (int attempt = 0; attempt < 64; ++attempt) {
         std::string name(1, '.');
-        name += target_.stem().string();
+        name += stem;
         name += '.';
         for (int i = 0; i < 8; ++i) name += alphabet[digit(entropy)];
         name += ".tmp";
-        name += target_.extension().string();
+        name += extension;
         std::filesystem::path candidate = folder / name;
         const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (fd >= 0) {

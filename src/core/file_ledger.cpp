@@ -26,13 +26,15 @@ FileLedger::Entry FileLedger::entry_of(const std::filesystem::path& path, const 
     return entry;
 }
 
+bool FileLedger::matches(const Entry& e, const Entry& probe) {
+    if (probe.file && e.file && *probe.file == *e.file) return true;
+    return probe.folder && e.folder && *probe.folder == *e.folder && !probe.name.empty() &&
+           probe.name == e.name;
+}
+
 const FileLedger::Entry* FileLedger::find(const std::vector<Entry>& entries, const Entry& probe) {
-    for (const Entry& e : entries) {
-        if (probe.file && e.file && *probe.file == *e.file) return &e;
-        if (probe.folder && e.folder && *probe.folder == *e.folder && !probe.name.empty() &&
-            probe.name == e.name)
-            return &e;
-    }
+    for (const Entry& e : entries)
+        if (matches(e, probe)) return &e;
     return nullptr;
 }
 
@@ -59,10 +61,14 @@ const FileLedger::Entry* FileLedger::output_at(const std::filesystem::path& inpu
     return find(outputs_, entry_of(input, ""));
 }
 
-void FileLedger::check_output(const std::filesystem::path& output,
-                              const std::string& prefix) const {
-    if (const Entry* input = input_at(output))
-        throw Error(prefix + ": refusing to overwrite " + input->role);
+void FileLedger::check_output(const std::filesystem::path& output, const std::string& prefix,
+                              const std::string& allowed_role) const {
+    const Entry probe = entry_of(output, "");
+    for (const Entry& input : inputs_) {
+        if (!allowed_role.empty() && input.role == allowed_role) continue;
+        if (matches(input, probe))
+            throw Error(prefix + ": refusing to overwrite " + input.role);
+    }
 }
 
 void FileLedger::check_input(const std::filesystem::path& input, const std::string& what) const {

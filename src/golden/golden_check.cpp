@@ -14,10 +14,12 @@
 #include <system_error>
 
 #include "brougham/assets/mesh_cache.hpp"
+#include "brougham/core/allocation_budget.hpp"
 #include "brougham/core/atomic_file.hpp"
 #include "brougham/core/diagnostics.hpp"
 #include "brougham/frames/frame_render.hpp"
 #include "brougham/image/image_io.hpp"
+#include "brougham/render/memory_budget.hpp"
 #include "brougham/render/scene_renderer.hpp"
 #include "brougham/scene/scene_assets.hpp"
 #include "brougham/scene/scene_parser.hpp"
@@ -62,7 +64,18 @@ void write_bytes(const fs::path& target, const std::string& bytes) {
     write_file_atomically(target, std::as_bytes(std::span(bytes.data(), bytes.size())));
 }
 
-void remove_if_present(const fs::path& path) {
+constexpr const char* golden_role = "a golden image";
+
+// A report file or a golden, never over an input of the run (a golden may replace itself).
+void write_output(FileLedger* ledger, const fs::path& target, const std::string& bytes,
+                  const char* role) {
+    if (ledger) ledger->check_output(target, target.string(), role == golden_role ? role : "");
+    write_bytes(target, bytes);
+    if (ledger) ledger->add_output(target, role);
+}
+
+void remove_if_present(FileLedger* ledger, const fs::path& path) {
+    if (ledger && ledger->input_at(path)) return; // an input of the run is not a stale file
     std::error_code ignored;
     fs::remove(path, ignored);
 }
@@ -106,6 +119,7 @@ struct FrameContext {
     const CompareThresholds& thresholds;
     const fs::path& scratch;
     GoldenCheckRun& run;
+    const Diagnostics& guards; // the scene's memory budget, for reading its goldens
 };
 
 // Compares one golden (present or missing) with the render already written to `new_path`.
@@ -126,7 +140,9 @@ GoldenComparison compare_with_golden(const FrameContext& c, const fs::path& gold
     } else {
         FloatImage golden_image;
         try {
-            golden_image = read_image(golden);
+            if (c.options.ledger) c.options.ledger->check_input(golden, "the golden");
+            golden_image = read_image(golden, c.guards);
+            if (c.options.ledger) c.options.ledger->add_input(golden, golden_role);
         } catch (const Error& e) {
             comparison.result.verdict = Verdict::file_error;
             comparison.result.reason = e.what();
@@ -149,7 +165,7 @@ GoldenComparison compare_with_golden(const FrameContext& c, const fs::path& gold
         }
     }
     if (c.options.update && comparison.failed()) {
-        write_bytes(golden, file_bytes(new_path));
+        write_output(c.options.ledger, golden, file_bytes(new_path), golden_role);
         comparison.written = true;
         comparison.result = compare_images(new_image, new_image, c.thresholds);
         comparison.golden_png = new_png;
@@ -160,32 +176,32 @@ GoldenComparison compare_with_golden(const FrameContext& c, const fs::path& gold
 
 // Leaves the new image and the heatmap of each failing comparison in the report folder and
 // removes stale ones of passing comparisons.
-void update_report_files(const fs::path& report, const std::string& base,
+void update_report_files(FileLedger* ledger, const fs::path& report, const std::string& base,
                          const fs::path& scratch_png, const fs::path& scratch_exr,
                          std::vector<GoldenComparison>& comparisons) {
     bool any_failed = false;
     for (const GoldenComparison& g : comparisons) any_failed = any_failed || g.failed();
     const fs::path new_png = report / (base + ".new.png");
-    if (!any_failed) remove_if_present(new_png);
+    if (!any_failed) remove_if_present(ledger, new_png);
     for (GoldenComparison& g : comparisons) {
         const bool exr = is_exr(g.golden);
         const fs::path new_file = exr ? report / (base + ".new.exr") : new_png;
         const fs::path diff_file = report / (base + (exr ? ".exr-diff.png" : ".diff.png"));
         if (!g.failed()) {
-            if (exr) remove_if_present(new_file);
-            remove_if_present(diff_file);
+            if (exr) remove_if_present(ledger, new_file);
+            remove_if_present(ledger, diff_file);
             continue;
         }
-        write_bytes(new_file, file_bytes(exr ? scratch_exr : scratch_png));
+        write_output(ledger, new_file, file_bytes(exr ? scratch_exr : scratch_png), "a report file");
         g.new_file = new_file;
         if (g.diff_png.empty()) {
-            remove_if_present(diff_file);
+            remove_if_present(ledger, diff_file);
         } else {
-            write_bytes(diff_file, g.diff_png);
+            write_output(ledger, diff_file, g.diff_png, "a report file");
             g.diff_file = diff_file;
         }
     }
-    if (any_failed) write_bytes(new_png, file_bytes(scratch_png));
+    if (any_failed) write_output(ledger, new_png, file_bytes(scratch_png), "a report file");
 }
 
 void check_frame(const FrameContext& c, const SceneAssets& assets, const std::string& stem,
@@ -211,7 +227,8 @@ void check_frame(const FrameContext& c, const SceneAssets& assets, const std::st
         comparisons.push_back(
             compare_with_golden(c, golden_exr, scratch_exr, new_png, frame, false));
     }
-    update_report_files(c.options.report_dir, base, scratch_png, scratch_exr, comparisons);
+    update_report_files(c.options.ledger, c.options.report_dir, base, scratch_png, scratch_exr,
+                        comparisons);
     for (GoldenComparison& g : comparisons) check.comparisons.push_back(std::move(g));
 }
 
@@ -231,15 +248,22 @@ void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options, 
     first.name = first.stem;
     try {
         Diagnostics diagnostics;
+        AllocationBudget budget(options.memory_limit ? options.memory_limit
+                                                     : default_memory_limit());
+        diagnostics.set_guards(options.ledger, &budget);
         const Scene scene = parse_scene_file(scene_file, diagnostics);
         first.thresholds = thresholds_for(scene.test);
         first.custom_thresholds =
             scene.test.fail || scene.test.fail_percent || scene.test.hard_fail || scene.test.warn;
+        check_memory_budget(scene, budget); // before any mesh or framebuffer is allocated
         const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
         first.warnings = diagnostics.warnings();
-        const FrameContext context{scene, options, first.thresholds, scratch, run};
+        Diagnostics golden_guards;
+        golden_guards.set_guards(nullptr, &budget);
+        const FrameContext context{scene, options, first.thresholds, scratch, run, golden_guards};
         bool is_first = true;
         for (int frame : checked_frames(scene)) {
+            throw_if_stop_requested(options.stop);
             SceneCheck check = first;
             if (!is_first) check.warnings.clear(); // the scene's warnings, reported once
             is_first = false;
@@ -381,6 +405,7 @@ GoldenCheckRun run_golden_check(const std::vector<fs::path>& scene_files,
     ScratchFolder scratch;
     MeshCache cache;
     for (std::size_t i = 0; i < scene_files.size(); ++i) {
+        throw_if_stop_requested(options.stop);
         if (options.progress) options.progress(i, scene_files.size(), scene_files[i].stem());
         check_scene(scene_files[i], options, cache, scratch.path(), run);
     }

@@ -73,8 +73,6 @@ public:
                      "' is not a key path (dotted keys of letters, digits, '_' and '-', "
                      "array indices from 0)");
         value_document_ = parse_located("value = " + text.substr(equals + 1));
-        empty_table_ = parse_located("value = {}");
-        empty_array_ = parse_located("value = []");
     }
 
     void apply(toml::table& document) {
@@ -126,10 +124,17 @@ private:
     }
 
     // A new empty table or array located at this override, for what the path creates.
-    // Copies of one parsed node each: the copies share its source path, so a long path
-    // costs its length once, not once per segment.
-    toml::table located_table() const { return *empty_table_.get("value")->as_table(); }
-    toml::array located_array() const { return *empty_array_.get("value")->as_array(); }
+    // A new empty table or array located at this override, for what the path creates. (A
+    // copied node loses its source in toml++, so each is parsed; the override's name is at
+    // most 126 bytes, so this stays linear in the path.)
+    toml::table located_table() const {
+        toml::table document = parse_located("value = {}");
+        return std::move(*document.get("value")->as_table());
+    }
+    toml::array located_array() const {
+        toml::table document = parse_located("value = []");
+        return std::move(*document.get("value")->as_array());
+    }
 
     // The node at `name`, created when missing: an array when the next segment is an index
     // (`light.0.…` in a scene without lights), else a table.
@@ -184,7 +189,6 @@ private:
     std::string path_;
     std::vector<std::string> segments_;
     toml::table value_document_;
-    toml::table empty_table_, empty_array_;
 };
 
 } // namespace

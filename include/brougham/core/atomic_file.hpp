@@ -20,8 +20,9 @@ namespace brougham {
 class AtomicFile {
 public:
     // Creates the temporary file (`.<name>.<random>.tmp<extension>`, keeping the extension so
-    // format-sniffing writers choose the right format) with the usual permissions (0666 less
-    // the umask). Throws Error when the folder is missing, not a folder or not writable.
+    // format-sniffing writers choose the right format; <name> cut so that the whole stays within
+    // 255 bytes) with the usual permissions (0666 less the umask). Throws Error when the folder
+    // is missing, not a folder or not writable.
     explicit AtomicFile(std::filesystem::path target);
     ~AtomicFile();
     AtomicFile(const AtomicFile&) = delete;

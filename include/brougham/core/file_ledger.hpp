@@ -50,8 +50,10 @@ public:
     // The output of this command `input` would read back, if any.
     const Entry* output_at(const std::filesystem::path& input) const;
 
-    // Throws Error("<prefix>: refusing to overwrite <role>") when `output` is an input.
-    void check_output(const std::filesystem::path& output, const std::string& prefix) const;
+    // Throws Error("<prefix>: refusing to overwrite <role>") when `output` is an input, other
+    // than one recorded as `allowed_role` (check --update replaces its own goldens).
+    void check_output(const std::filesystem::path& output, const std::string& prefix,
+                      const std::string& allowed_role = "") const;
     // Throws Error located at `input`, "cannot read <what>: it is <role> this run wrote
     // (<path>)" when `input` is one of this command's outputs.
     void check_input(const std::filesystem::path& input, const std::string& what) const;
@@ -60,6 +62,7 @@ public:
 
 private:
     static Entry entry_of(const std::filesystem::path& path, const std::string& role);
+    static bool matches(const Entry& entry, const Entry& probe);
     static const Entry* find(const std::vector<Entry>& entries, const Entry& probe);
 
     std::vector<Entry> inputs_;

@@ -24,7 +24,8 @@
 //     earlier run are removed for comparisons that now pass.
 //   - in the golden folder, only under `update`: each failing or missing golden is rewritten
 //     with the new render (its comparison then counts as PASS and `written` is set).
-// Every write is atomic (atomic_file.hpp). Nothing else is created or removed.
+// Every write is atomic (atomic_file.hpp). Nothing else is created or removed, and nothing
+// that is an input of the run (options.ledger) is written over or removed.
 //
 // An *orphan* is a .png/.exr file in the golden folder that no check of a scene file (*.toml)
 // in any folder the checked scenes come from would compare: for a scene without `[test]
@@ -41,6 +42,8 @@
 #include <string>
 #include <vector>
 
+#include "brougham/core/file_ledger.hpp"
+#include "brougham/core/stop_request.hpp"
 #include "brougham/golden/image_compare.hpp"
 #include "brougham/scene/scene.hpp"
 
@@ -88,6 +91,12 @@ struct GoldenCheckOptions {
     std::filesystem::path report_dir; // must exist and be writable (the caller creates it)
     int threads = 0;                  // rasterizer threads, 0 = all cores
     bool update = false;              // rewrite failing and missing goldens
+    // The command's ledger (core/file_ledger.hpp; may be null): every file a scene reads and
+    // every golden is recorded in it, and no report file or golden is written over an input
+    // (a golden only over itself, under `update`), nor read back as another scene's input.
+    FileLedger* ledger = nullptr;
+    std::uint64_t memory_limit = 0; // per scene (core/allocation_budget.hpp); 0: the default
+    const StopFlag* stop = nullptr; // polled between cases: StopRequested ends the run
     // Called before each scene (index in [0, total)) and once more with index == total.
     std::function<void(std::size_t index, std::size_t total, const std::string& stem)> progress;
 };
