@@ -123,11 +123,7 @@ std::size_t Texture::bytes() const {
 }
 
 std::uint64_t texture_bytes(int width, int height, int channels) {
-    const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
-    // The decoded file (at most a float per channel), level 0's RGBA floats and the mip chain
-    // below it (a third more), with a little per level.
-    return pixels * std::uint64_t(channels) * sizeof(float) + pixels * sizeof(glm::vec4) * 4 / 3 +
-           64 * 64;
+    return oiio_plugin::texture_memory_bytes(width, height, channels);
 }
 
 Texture load_texture(const std::filesystem::path& path, ColorSpace space) {
@@ -151,7 +147,8 @@ Texture load_texture(const std::filesystem::path& path, ColorSpace space,
     };
     std::uint64_t allowed = no_size_limit;
     if (budget)
-        allowed = header ? charge(header->width, header->height, header->channels) : budget->left();
+        allowed =
+            (header ? charge(header->width, header->height, header->channels) : 0) + budget->left();
     const oiio_plugin::TexturePixels file =
         oiio_plugin::functions().read_texture_pixels(bytes.bytes, path, allowed);
     if (budget && !header) charge(file.width, file.height, file.channels);

@@ -39,6 +39,14 @@ struct TexturePixels {
     std::vector<float> values;       // otherwise
 };
 
+// What loading a width × height texture of `channels` channels holds at once: the decoded file
+// (at most a float per channel), level 0's RGBA floats and the mip chain below it (a third
+// more), with a little per level (assets/texture.hpp).
+inline std::uint64_t texture_memory_bytes(int width, int height, int channels) {
+    const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
+    return pixels * std::uint64_t(channels) * 4 + pixels * 16 * 4 / 3 + 64 * 64;
+}
+
 // OIIO's ImageBufAlgo::compare over two w×h×channels float buffers.
 struct CompareStats {
     double mean_error = 0, rms_error = 0, psnr = 0, max_error = 0;

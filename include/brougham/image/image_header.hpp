@@ -3,10 +3,11 @@
 // decoded, so that a 69-byte PNG declaring 40000×40000 pixels is refused by the memory budget
 // instead of allocating 19 GB (docs/robustness.md, "Limits").
 //
-// The header is parsed by stb_image's stbi_info_from_memory (PNG, JPEG, BMP, TGA, GIF, HDR,
-// PSD, PIC, PNM), which reads the header only. Formats it does not know (EXR, TIFF) give no
-// header here; their decoder checks the size it reads against the budget itself
-// (image/oiio_plugin.hpp).
+// PNG's IHDR is read here; the other formats stb_image knows (JPEG, BMP, TGA, GIF, HDR, PSD,
+// PIC, PNM) through its stbi_info_from_memory, which reads the header only. A format neither
+// knows (EXR, TIFF), or a header stb_image refuses as too large, gives no header here; the
+// decoder then checks the size it reads against the budget before it allocates
+// (image/oiio_plugin.hpp, texture_memory_bytes).
 
 #include <optional>
 #include <string_view>
