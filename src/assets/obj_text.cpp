@@ -61,9 +61,10 @@ private:
         throw Error(FileLoc{file_, line, column}, message);
     }
 
-    // Checks the corners of an `f`, `l` or `p` line (`rest` after the keyword) and returns
-    // them; `base` is the column of rest[0].
-    std::vector<Corner> corners_of(std::string_view rest, int line, int base, bool keep) const;
+    // Checks the corners of an `f`, `l` or `p` line (`rest` after the keyword; `base` is the
+    // column of rest[0]) and counts them, appending them to `kept` when given.
+    std::size_t corners_of(std::string_view rest, int line, int base,
+                           std::vector<Corner>* kept) const;
 
     void splice_large_faces(PreparedObjText& prepared);
     glm::dvec3 position(std::int64_t one_based) const;
@@ -76,9 +77,9 @@ private:
     std::vector<LargeFace> large_;
 };
 
-std::vector<Corner> ObjTextPass::corners_of(std::string_view rest, int line, int base,
-                                            bool keep) const {
-    std::vector<Corner> corners;
+std::size_t ObjTextPass::corners_of(std::string_view rest, int line, int base,
+                                    std::vector<Corner>* kept) const {
+    std::size_t count = 0;
     std::size_t i = 0;
     // tinyobjloader stops a statement at the end of the line or at an embedded NUL.
     const std::size_t end = std::min(rest.find('\0'), rest.size());
@@ -227,13 +228,17 @@ PreparedObjText ObjTextPass::run() {
             ++counts_[2];
         } else if (keyword("f") || keyword("l") || keyword("p")) {
             const bool face = token[0] == 'f';
-            std::vector<Corner> corners =
-                corners_of(token.substr(2), line_number, int(first) + 3, face);
-            if (face && corners.size() > max_tinyobj_face_corners) {
+            // Corners are counted without allocating; only a large face's are collected, after
+            // the budget has been charged for them.
+            const std::size_t count =
+                corners_of(token.substr(2), line_number, int(first) + 3, nullptr);
+            if (face && count > max_tinyobj_face_corners) {
                 if (budget_)
-                    budget_->reserve(bytes_per_large_corner * corners.size(),
-                                     FileLoc{file_, line_number},
-                                     "a face of " + std::to_string(corners.size()) + " corners");
+                    budget_->reserve(bytes_per_large_corner * count, FileLoc{file_, line_number},
+                                     "a face of " + std::to_string(count) + " corners");
+                std::vector<Corner> corners;
+                corners.reserve(count);
+                corners_of(token.substr(2), line_number, int(first) + 3, &corners);
                 large_.push_back(
                     {out.size(), line_number, std::string(breaks), std::move(corners), counts_});
                 continue; // its triangles are spliced in here at the end

@@ -5,6 +5,7 @@
 
 #include <exception>
 #include <iostream>
+#include <new>
 #include <vector>
 
 #include "brougham/core/diagnostics.hpp"
@@ -41,6 +42,12 @@ int main(int argc, char** argv) {
             return s.action();
         } catch (const brougham::Error& e) {
             print_error(e.what());
+            return 1;
+        } catch (const std::bad_alloc&) {
+            // The budget (--memory-limit) refuses what the input asks for before it is
+            // allocated; this is the last line of defence, still one line.
+            print_error("out of memory (a smaller --memory-limit refuses such an input before "
+                        "it allocates)");
             return 1;
         } catch (const std::exception& e) {
             print_error(e.what());
