@@ -107,19 +107,15 @@ std::size_t ObjTextPass::corners_of(std::string_view rest, int line, int base,
                     fail(line, base + int(start),
                          "index " + std::string(token) + " is out of range (at most " +
                              std::to_string(std::numeric_limits<int>::max()) + ")");
-                corner.index[std::size_t(field == 0   ? 0
-                                         : field == 1 ? 1
-                                                      : 2)] = token.front() == '-' ? -value : value;
+                corner.index[std::size_t(field)] = token.front() == '-' ? -value : value;
             }
             if (i >= end || rest[i] != '/') break;
             ++i; // '/'
         }
-        if (keep)
-            corners.push_back(corner);
-        else
-            corners.resize(corners.size() + 1);
+        if (kept) kept->push_back(corner);
+        ++count;
     }
-    return corners;
+    return count;
 }
 
 glm::dvec3 ObjTextPass::position(std::int64_t one_based) const {
