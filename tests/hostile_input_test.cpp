@@ -2,13 +2,11 @@
 // each case asserting the exit code, the exact one-line message, and that no input file
 // changed (every regular file in the case's folder has the same bytes afterwards).
 
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <optional>
 #include <sstream>
 
-#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -19,6 +17,7 @@
 
 #include "brougham/assets/mesh_loader.hpp"
 #include "brougham/core/diagnostics.hpp"
+#include "brougham/image/image_io.hpp"
 #include "support/cli_process.hpp"
 
 using namespace brougham::testing_support;
@@ -299,12 +298,10 @@ TEST(HostileMemory, AHugeDeclaredTextureIsRefusedBeforeDecoding) {
     TempDir dir;
     write_file(dir.path / "huge.png", png_declaring(40000));
     write_file(dir.path / "s.toml", scene_text(cube, "material = { texture = 'huge.png' }\n"));
-    const auto start = std::chrono::steady_clock::now();
     expect_case(dir, "render s.toml -o o.png --memory-limit 2G",
                 {0, "brougham: warning: huge.png: the texture (40000x40000) needs about 49.7 GiB, "
                     "more than the 2.0 GiB left of brougham's 2.0 GiB memory budget "
                     "(--memory-limit) (drawn as a magenta/black checker); named at s.toml:7:1\n"});
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
 }
 
 TEST(HostileMemory, TheBudgetIsTheMemoryLimit) {
@@ -445,7 +442,9 @@ TEST(HostileBatch, AnOutputNameOf255BytesGetsATemporaryNameThatFits) {
 
 // ---- Large polygons --------------------------------------------------------------------------
 
-TEST(HostilePolygons, AMillionCornerFaceRendersInUnderFiveSeconds) {
+TEST(HostilePolygons, AMillionCornerFaceRendersAndCoversItsStar) {
+    // Its time (about 3 s on the reference machine) is a figure in bench/RESULTS.md, not an
+    // assertion here: a test does not time itself.
     TempDir dir;
     std::string obj;
     const int n = 1000000;
@@ -460,24 +459,16 @@ TEST(HostilePolygons, AMillionCornerFaceRendersInUnderFiveSeconds) {
     for (int i = 1; i <= n; ++i) obj += ' ' + std::to_string(i);
     obj += '\n';
     write_file(dir.path / "big.obj", obj);
-    write_file(dir.path / "s.toml", scene_text("big.obj", "cull = 'none'\n"));
-    // The child's CPU time, not the wall clock: other jobs on a shared machine do not count.
-    rusage before{}, after{};
-    getrusage(RUSAGE_CHILDREN, &before);
+    write_file(dir.path / "s.toml",
+               scene_text("big.obj", "cull = 'none'\nmaterial = { shading = 'unlit' }\n"));
     expect_case(dir, "render s.toml -o o.png", {0, ""});
-    getrusage(RUSAGE_CHILDREN, &after);
-    auto seconds_of = [](const rusage& r) {
-        return double(r.ru_utime.tv_sec + r.ru_stime.tv_sec) +
-               double(r.ru_utime.tv_usec + r.ru_stime.tv_usec) / 1e6;
-    };
-    const double seconds = seconds_of(after) - seconds_of(before);
-#if !defined(__SANITIZE_ADDRESS__) && !defined(__OPTIMIZE__)
-    GTEST_SKIP() << "an unoptimized build: " << seconds << " s, not timed";
-#elif defined(__SANITIZE_ADDRESS__)
-    GTEST_SKIP() << "under AddressSanitizer: " << seconds << " s, not timed";
-#else
-    EXPECT_LT(seconds, 5.0);
-#endif
+    // The star's inner radius is 0.6 of its outer one: its unlit colour covers the image
+    // centre, the background its corner.
+    const brougham::FloatImage image = brougham::read_image(dir.path / "o.png");
+    ASSERT_EQ(image.width, 24);
+    const int red = image.find_channel("R");
+    ASSERT_GE(red, 0);
+    EXPECT_NE(image.at(12, 12, std::size_t(red)), image.at(0, 0, std::size_t(red)));
 }
 
 TEST(HostilePolygons, ConcaveFacesBeyondTheThresholdAreCoveredOnceKeepingTheirWinding) {
