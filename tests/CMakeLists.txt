@@ -27,6 +27,10 @@ target_compile_definitions(brougham_tests PRIVATE
 add_dependencies(brougham_tests brougham)
 gtest_discover_tests(brougham_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# Hashes portable::pow, log2 and exp2 over many inputs, for cpu_independent_bits.cmake.
+add_executable(portable_math_probe portable_math_probe.cpp)
+target_link_libraries(portable_math_probe PRIVATE brougham_core brougham_warnings)
+
 # Integration, golden and fuzz tests register themselves from their own files.
 file(GLOB extra_cmake CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 foreach(f ${extra_cmake})

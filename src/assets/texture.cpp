@@ -10,6 +10,7 @@
 #include "brougham/core/diagnostics.hpp"
 #include "brougham/core/file_ledger.hpp"
 #include "brougham/image/image_header.hpp"
+#include "brougham/math/portable_math.hpp"
 #include "brougham/image/srgb.hpp"
 #include "image/oiio_plugin.hpp"
 
@@ -103,7 +104,7 @@ float Texture::level_of_detail(glm::vec2 duv_dx, glm::vec2 duv_dy) const {
     const float dy = std::sqrt((duv_dy.x * w) * (duv_dy.x * w) + (duv_dy.y * h) * (duv_dy.y * h));
     const float rho = std::max(dx, dy);
     if (!(rho > 1.0f)) return 0.0f; // magnified, or a NaN derivative
-    return std::min(std::log2(rho), float(level_count() - 1));
+    return std::min(portable::log2(rho), float(level_count() - 1));
 }
 
 glm::vec4 Texture::sample_trilinear(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy,

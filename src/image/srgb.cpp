@@ -6,43 +6,46 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "brougham/math/portable_math.hpp"
+
 namespace brougham {
-
-double srgb_from_linear_exact(double linear) {
-    if (linear <= 0.0031308) return 12.92 * linear;
-    return 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
-}
-
-double linear_from_srgb_exact(double encoded) {
-    if (encoded <= 0.04045) return encoded / 12.92;
-    return std::pow((encoded + 0.055) / 1.055, 2.4);
-}
 
 namespace {
 
-// The definition the table must reproduce: round half up of 255 · srgb(x), x in [0, 1].
-int reference_code(float linear) {
-    return int(std::floor(255.0 * srgb_from_linear_exact(double(linear)) + 0.5));
+// The transfer function and its inverse, in double through portable::pow, so the tables
+// below come out the same whether the compiler or a CPU evaluates them.
+constexpr double srgb_from_linear(double linear) {
+    if (linear <= 0.0031308) return 12.92 * linear;
+    return 1.055 * portable::pow(linear, 1.0 / 2.4) - 0.055;
+}
+
+constexpr double linear_from_srgb(double encoded) {
+    if (encoded <= 0.04045) return encoded / 12.92;
+    return portable::pow((encoded + 0.055) / 1.055, 2.4);
+}
+
+// The definition the table must reproduce: round half up of 255 · srgb(x), x in [0, 1]
+// (the operand is at least 0.5, so truncation is the floor).
+constexpr int reference_code(float linear) {
+    return int(255.0 * srgb_from_linear(double(linear)) + 0.5);
 }
 
 // thresholds[k - 1] is the smallest float x in [0, 1] whose code is at least k (k = 1..255),
 // so the code of x is the number of thresholds ≤ x. Floats in [0, 1] are ordered like their
-// bit patterns, which makes "smallest float such that" a bisection over integers.
+// bit patterns, so the search steps through bit patterns: from the float nearest the inverse
+// at the code's midpoint, a step or two at most.
 using Thresholds = std::array<float, 255>;
 
-Thresholds build_thresholds() {
+constexpr Thresholds build_thresholds() {
     Thresholds thresholds{};
-    const std::uint32_t one_bits = std::bit_cast<std::uint32_t>(1.0f);
     for (int code = 1; code <= 255; ++code) {
-        std::uint32_t lo = 0, hi = one_bits; // reference_code(lo) < code <= reference_code(hi)
-        while (hi - lo > 1) {
-            const std::uint32_t mid = lo + (hi - lo) / 2;
-            if (reference_code(std::bit_cast<float>(mid)) >= code)
-                hi = mid;
-            else
-                lo = mid;
-        }
-        thresholds[std::size_t(code - 1)] = std::bit_cast<float>(hi);
+        std::uint32_t bits =
+            std::bit_cast<std::uint32_t>(float(linear_from_srgb((code - 0.5) / 255.0)));
+        if (reference_code(std::bit_cast<float>(bits)) >= code)
+            while (bits > 0 && reference_code(std::bit_cast<float>(bits - 1)) >= code) --bits;
+        else
+            while (reference_code(std::bit_cast<float>(bits)) < code) ++bits;
+        thresholds[std::size_t(code - 1)] = std::bit_cast<float>(bits);
     }
     return thresholds;
 }
@@ -60,31 +63,29 @@ struct EncodeTable {
     std::array<std::uint8_t, bucket_count> bucket_code;
 };
 
-const EncodeTable& encode_table() {
-    static const EncodeTable table = [] {
-        EncodeTable t{build_thresholds(), {}};
-        for (std::size_t b = 0; b < bucket_count; ++b) {
-            const float first = std::bit_cast<float>(std::uint32_t(b) << bucket_shift);
-            t.bucket_code[b] =
-                std::uint8_t(std::upper_bound(t.thresholds.begin(), t.thresholds.end(), first) -
-                             t.thresholds.begin());
-        }
-        return t;
-    }();
-    return table;
+constexpr EncodeTable build_encode_table() {
+    EncodeTable t{build_thresholds(), {}};
+    std::size_t below = 0; // thresholds ≤ the bucket's first float; buckets ascend
+    for (std::size_t b = 0; b < bucket_count; ++b) {
+        const float first = std::bit_cast<float>(std::uint32_t(b) << bucket_shift);
+        while (below < t.thresholds.size() && t.thresholds[below] <= first) ++below;
+        t.bucket_code[b] = std::uint8_t(below);
+    }
+    return t;
 }
 
 using DecodeTable = std::array<float, 256>;
 
-const DecodeTable& decode_table() {
-    static const DecodeTable table = [] {
-        DecodeTable t{};
-        for (int code = 0; code < 256; ++code)
-            t[std::size_t(code)] = float(linear_from_srgb_exact(code / 255.0));
-        return t;
-    }();
-    return table;
+constexpr DecodeTable build_decode_table() {
+    DecodeTable t{};
+    for (int code = 0; code < 256; ++code)
+        t[std::size_t(code)] = float(linear_from_srgb(code / 255.0));
+    return t;
 }
+
+// Both tables are baked into the executable by the compiler: no start-up work, and no libm.
+constexpr EncodeTable encode_table = build_encode_table();
+constexpr DecodeTable decode_table = build_decode_table();
 
 std::uint8_t encode_with(const EncodeTable& table, float linear) {
     if (!(linear > 0.0f)) return 0; // also NaN
@@ -97,12 +98,20 @@ std::uint8_t encode_with(const EncodeTable& table, float linear) {
 
 } // namespace
 
+double srgb_from_linear_exact(double linear) {
+    return srgb_from_linear(linear);
+}
+
+double linear_from_srgb_exact(double encoded) {
+    return linear_from_srgb(encoded);
+}
+
 std::uint8_t encode_srgb(float linear) {
-    return encode_with(encode_table(), linear);
+    return encode_with(encode_table, linear);
 }
 
 float decode_srgb(std::uint8_t code) {
-    return decode_table()[code];
+    return decode_table[code];
 }
 
 std::uint8_t quantize_unorm8(float value) {
@@ -112,14 +121,14 @@ std::uint8_t quantize_unorm8(float value) {
 }
 
 float exposure_scale(float stops) {
-    return std::exp2(stops);
+    return portable::exp2(stops);
 }
 
 std::size_t encode_pixels(std::span<const glm::vec3> pixels, float exposure_stops,
                           PixelEncoding encoding, std::span<std::uint8_t> out) {
     if (out.size() != pixels.size() * 3)
         throw std::invalid_argument("encode_pixels: output must hold 3 bytes per pixel");
-    const EncodeTable& table = encode_table();
+    const EncodeTable& table = encode_table;
     const float scale = exposure_scale(exposure_stops);
     std::size_t nan_count = 0;
     for (std::size_t i = 0; i < pixels.size(); ++i) {

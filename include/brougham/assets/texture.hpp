@@ -12,6 +12,7 @@
 // - The level of detail is λ = log2(ρ), ρ = max(|∂(u·W, v·H)/∂x|, |∂(u·W, v·H)/∂y|) of level 0
 //   (the OpenGL formula, from the analytic screen-space derivatives), clamped to
 //   [0, levels − 1]; trilinear blends the bilinear samples of ⌊λ⌋ and ⌊λ⌋ + 1 by the fraction.
+//   log2 is portable::log2 (math/portable_math.hpp), the same bits on every CPU.
 // - Wrap modes (wrap_mode.hpp): repeat tiles the texture (u − ⌊u⌋, texel index mod size),
 //   clamp holds the edge texels.
 // Sampling reads only the texel arrays: no allocation, no virtual call, no global state. Every

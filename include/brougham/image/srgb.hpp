@@ -4,8 +4,8 @@
 // Encoding goes through a table of the 255 decision thresholds between neighbouring codes, so
 // every platform and compiler writes the same bytes (a determinism rule, docs/design.md §5):
 // for every float x in [0, 1], encode_srgb(x) == round(255 · srgb(x)) with srgb evaluated in
-// double and halves rounding up. The table is built once per process (a function-local static
-// const).
+// double (its power through portable::pow, math/portable_math.hpp) and halves rounding up.
+// The encode and decode tables are baked at compile time: no start-up work, no libm.
 
 #include <cstddef>
 #include <cstdint>
@@ -16,7 +16,8 @@
 namespace brougham {
 
 // The sRGB opto-electronic transfer function (IEC 61966-2-1), in double: linear [0, 1] →
-// encoded [0, 1]. The reference the tables are built from; not meant for per-pixel use.
+// encoded [0, 1], with portable::pow. The reference the tables are built from; not meant for
+// per-pixel use.
 double srgb_from_linear_exact(double linear);
 // Its inverse: encoded [0, 1] → linear [0, 1].
 double linear_from_srgb_exact(double encoded);

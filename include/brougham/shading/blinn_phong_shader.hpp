@@ -6,7 +6,8 @@
 //
 // with h = normalize(l + v), v the unit vector from the surface to the camera, all in world
 // space and linear RGB (no 1/π, no energy normalization: the classic model MTL files assume).
-// The specular term is not textured. Surface maps and alpha test as in surface.hpp.
+// The specular term is not textured. Surface maps and alpha test as in surface.hpp. The power
+// is portable::pow (math/portable_math.hpp), so the highlight has the same bits on every CPU.
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "brougham/math/portable_math.hpp"
 #include "brougham/raster/shader.hpp"
 #include "brougham/shading/lighting.hpp"
 #include "brougham/shading/surface.hpp"
@@ -56,7 +58,7 @@ struct BlinnPhongShader {
             if (!(n_dot_l > 0.0f)) return;
             const glm::vec3 h = facing_normal(light.to_light + to_eye, true);
             const float n_dot_h = std::max(0.0f, glm::dot(n, h));
-            const float highlight = n_dot_h > 0.0f ? std::pow(n_dot_h, shininess) : 0.0f;
+            const float highlight = n_dot_h > 0.0f ? portable::pow(n_dot_h, shininess) : 0.0f;
             color += light.radiance * (surface->albedo * n_dot_l + specular * highlight);
         });
         return glm::vec4(color, 1.0f);
