@@ -65,6 +65,9 @@ set_source_files_properties(image/png_encoder.cpp PROPERTIES COMPILE_OPTIONS -w)
 # So is stb_image's header parser (image/image_header.cpp).
 brougham_expect_source(image/image_header.cpp)
 set_source_files_properties(image/image_header.cpp PROPERTIES COMPILE_OPTIONS -w)
+# And its PNG decoder for textures (image/png_texture_decoder.cpp).
+brougham_expect_source(image/png_texture_decoder.cpp)
+set_source_files_properties(image/png_texture_decoder.cpp PROPERTIES COMPILE_OPTIONS -w)
 option(BROUGHAM_VENDORED_PARSERS "Compile tinyobjloader and toml++ from their headers" OFF)
 if(BROUGHAM_VENDORED_PARSERS)
   # assets/tinyobjloader_implementation.cpp holds the implementation under this definition.

@@ -19,7 +19,8 @@ add_executable(brougham_tests ${unit_sources})
 target_link_libraries(brougham_tests PRIVATE brougham_core brougham_warnings GTest::gtest_main
                                              tinyobjloader::tinyobjloader PkgConfig::OIIO
                                              nlohmann_json::nlohmann_json)
-target_include_directories(brougham_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# ${PROJECT_SOURCE_DIR}/src: a test may check a private piece against the one it stands in for.
+target_include_directories(brougham_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(brougham_tests PRIVATE
   BROUGHAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BROUGHAM_MODELS_DIR="${BROUGHAM_MODELS_DIR}"

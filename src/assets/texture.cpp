@@ -10,9 +10,10 @@
 #include "brougham/core/diagnostics.hpp"
 #include "brougham/core/file_ledger.hpp"
 #include "brougham/image/image_header.hpp"
-#include "brougham/math/portable_math.hpp"
 #include "brougham/image/srgb.hpp"
+#include "brougham/math/portable_math.hpp"
 #include "image/oiio_plugin.hpp"
+#include "image/png_texture_decoder.hpp"
 
 namespace brougham {
 namespace {
@@ -150,8 +151,12 @@ Texture load_texture(const std::filesystem::path& path, ColorSpace space,
     if (budget)
         allowed =
             (header ? charge(header->width, header->height, header->channels) : 0) + budget->left();
+    // PNG in brougham_core (png_texture_decoder.hpp); every other format through the plugin,
+    // loaded only then.
+    std::optional<oiio_plugin::TexturePixels> png = decode_png_texture(bytes.bytes, path, allowed);
     const oiio_plugin::TexturePixels file =
-        oiio_plugin::functions().read_texture_pixels(bytes.bytes, path, allowed);
+        png ? std::move(*png)
+            : oiio_plugin::functions().read_texture_pixels(bytes.bytes, path, allowed);
     if (budget && !header) charge(file.width, file.height, file.channels);
     const int width = file.width, height = file.height, channels = file.channels;
     const bool is_8bit = file.is_8bit, is_float = file.is_float;
