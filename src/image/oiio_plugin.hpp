@@ -5,7 +5,8 @@
 // Why: linking OpenImageIO brings its whole dependency tree (a few hundred shared libraries)
 // into every process, and the dynamic loader relocates all of it before main runs, which costs
 // more than a whole small render (bench/RESULTS.md, "Figures moved out of the code"). A PNG
-// render without textures never needs OpenImageIO, so it does not pay for it.
+// render whose textures are all PNG (decoded in brougham_core, png_texture_decoder.hpp) never
+// needs OpenImageIO, so it does not pay for it.
 //
 // Where the module is looked for, in this order (oiio_plugin_loader.cpp; the three paths are
 // compile definitions set in src/CMakeLists.txt):
