@@ -540,9 +540,9 @@ TEST(HostilePolygons, FacesUpToTheThresholdKeepTinyobjloadersTriangulation) {
 
 // ---- Errors stay one located line ------------------------------------------------------------
 
-TEST(HostileMessages, LibpngsOwnLinesArePartOfTheOneLineMessage) {
+TEST(HostileMessages, ACutPngTextureIsOneLineSayingSo) {
     TempDir dir;
-    // A real PNG cut short: libpng complains on stderr while OpenImageIO reads it.
+    // A real PNG cut short: one line saying so, whichever decoder reads it.
     const std::string png = read_file(cow_texture);
     write_file(dir.path / "cut.png", png.substr(0, png.size() / 3));
     write_file(dir.path / "s.toml", scene_text(cube, "material = { texture = 'cut.png' }\n"));

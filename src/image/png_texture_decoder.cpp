@@ -71,7 +71,7 @@ std::string reason_of(const char* stb_reason) {
         return "the PNG is cut short or its compressed pixels are damaged (" + std::string(r) + ")";
     if (r == "too large") return "unsupported size";
     if (r == "outofmem") return "out of memory while decoding";
-    if (r.empty()) return "corrupt file";
+    if (r.empty()) return "the PNG is damaged or cut short";
     return "corrupt PNG (" + std::string(r) + ")";
 }
 
