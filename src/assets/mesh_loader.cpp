@@ -523,4 +523,8 @@ Mesh load_obj(const fs::path& file, Diagnostics& diagnostics) {
     return mesh;
 }
 
+Mesh load_mesh(const fs::path& file, Diagnostics& diagnostics, NormalsMode normals) {
+    return with_normals(load_obj(file, diagnostics), normals);
+}
+
 } // namespace brougham

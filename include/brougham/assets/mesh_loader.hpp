@@ -36,6 +36,7 @@
 #include <filesystem>
 
 #include "brougham/assets/mesh.hpp"
+#include "brougham/assets/mesh_normals.hpp"
 #include "brougham/core/diagnostics.hpp"
 
 namespace brougham {
@@ -43,6 +44,16 @@ namespace brougham {
 // Loads `file`. Throws brougham::Error naming the file when it cannot be opened or parsed, or
 // fails validation; tolerable defects are reported to `diagnostics` (which throws instead under
 // --strict). An OBJ without faces loads as an empty mesh, with a warning.
+// The file as it is: its normals may be empty, and a shader then reads zero normals (load_mesh
+// is what to draw).
 Mesh load_obj(const std::filesystem::path& file, Diagnostics& diagnostics);
+
+// A mesh ready to draw: load_obj, then with_normals(mesh, normals) (mesh_normals.hpp). This is
+// the mesh a scene object with `normals = <mode>` draws (the scene path's MeshCache::load(file,
+// mode) makes the same one), and the default is a scene's default, `auto`: the file's normals
+// when every face corner has one, else flat ones. So a mesh without normals is lit the same
+// whether a program draws it through the C++ API or a scene names it.
+Mesh load_mesh(const std::filesystem::path& file, Diagnostics& diagnostics,
+               NormalsMode normals = NormalsMode::automatic);
 
 } // namespace brougham
