@@ -62,7 +62,7 @@ TEST(MaterialResolve, TakesEveryMtlKeyWhenTheSceneOverridesNone) {
     Diagnostics diagnostics;
     const MeshMaterial mtl = mtl_material();
     const ResolvedMaterial m = resolve_material(&mtl, {}, cache, diagnostics, {}, {});
-    EXPECT_EQ(m.shading, Shading::blinn_phong); // Ks ≠ 0 and Ns > 0
+    EXPECT_EQ(m.shading, "blinn-phong"); // Ks ≠ 0 and Ns > 0
     EXPECT_EQ(m.diffuse, mtl.diffuse);
     EXPECT_EQ(m.specular, mtl.specular);
     EXPECT_EQ(m.shininess, 50.0f);
@@ -82,15 +82,15 @@ TEST(MaterialResolve, SceneOverridesKeyByKeyAndLeavesTheRest) {
     EXPECT_EQ(a.diffuse, glm::vec3(0.9f, 0.1f, 0.1f));
     EXPECT_EQ(a.specular, mtl.specular);
     EXPECT_EQ(a.shininess, 50.0f);
-    EXPECT_EQ(a.shading, Shading::blinn_phong);
+    EXPECT_EQ(a.shading, "blinn-phong");
 
     MaterialOverride shading_and_gloss;
-    shading_and_gloss.shading = Shading::lambert;
+    shading_and_gloss.shading = "lambert";
     shading_and_gloss.specular = glm::vec3(0.0f);
     shading_and_gloss.shininess = 7.0f;
     const ResolvedMaterial b =
         resolve_material(&mtl, shading_and_gloss, cache, diagnostics, {}, {});
-    EXPECT_EQ(b.shading, Shading::lambert);
+    EXPECT_EQ(b.shading, "lambert");
     EXPECT_EQ(b.diffuse, mtl.diffuse);
     EXPECT_EQ(b.specular, glm::vec3(0.0f));
     EXPECT_EQ(b.shininess, 7.0f);
@@ -103,7 +103,7 @@ TEST(MaterialResolve, DefaultsWithoutMtlAndTheSceneTextureWinsOverMapKd) {
     TextureCache cache;
     Diagnostics diagnostics;
     const ResolvedMaterial plain = resolve_material(nullptr, {}, cache, diagnostics, {}, {});
-    EXPECT_EQ(plain.shading, Shading::lambert);
+    EXPECT_EQ(plain.shading, "lambert");
     EXPECT_EQ(plain.diffuse, glm::vec3(0.8f));
     EXPECT_FALSE(plain.ambient); // the albedo reflects ambient light
 
@@ -151,7 +151,7 @@ TEST(MaterialResolve, AnUndefinedUsemtlIsTheDefaultMaterialWithTheChecker) {
     undefined.defined = false;
     const ResolvedMaterial m = resolve_material(&undefined, {}, cache, diagnostics, {}, {});
     EXPECT_EQ(m.name, "nope");
-    EXPECT_EQ(m.shading, Shading::lambert);
+    EXPECT_EQ(m.shading, "lambert");
     EXPECT_EQ(m.color_texture, cache.fallback());
     EXPECT_EQ(m.diffuse, glm::vec3(1.0f)); // the checker as it is
     EXPECT_FALSE(m.ambient);

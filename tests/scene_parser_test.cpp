@@ -138,7 +138,7 @@ cull = "none"
     EXPECT_TRUE(object.fit);
     EXPECT_EQ(object.normals, NormalsMode::smooth);
     EXPECT_EQ(object.cull, CullMode::none);
-    EXPECT_EQ(object.material.shading, Shading::blinn_phong);
+    EXPECT_EQ(object.material.shading, "blinn-phong");
     EXPECT_EQ(object.material.color, glm::vec3(0.8f, 0.7f, 0.6f));
     EXPECT_EQ(object.material.specular, glm::vec3(0.5f));
     EXPECT_EQ(object.material.shininess, 32.0f);

@@ -7,6 +7,10 @@ bool nonzero(const glm::vec3& v) {
     return v.x != 0.0f || v.y != 0.0f || v.z != 0.0f;
 }
 
+bool is_blinn_phong(std::string_view shading) {
+    return shading == shading_names::blinn_phong || shading == shading_names::blinn_phong_alias;
+}
+
 } // namespace
 
 ResolvedMaterial resolve_material(const MeshMaterial* mtl, const MaterialOverride& scene,
@@ -28,10 +32,11 @@ ResolvedMaterial resolve_material(const MeshMaterial* mtl, const MaterialOverrid
         m.ambient = mtl->ambient;
         m.dissolve = mtl->dissolve;
         m.wrap = mtl->diffuse_wrap;
-        m.shading = nonzero(mtl->specular) && mtl->shininess > 0.0f ? Shading::blinn_phong
-                                                                    : Shading::lambert;
+        m.shading = nonzero(mtl->specular) && mtl->shininess > 0.0f ? shading_names::blinn_phong
+                                                                    : shading_names::lambert;
     }
     if (scene.shading) m.shading = *scene.shading;
+    m.parameters = scene.parameters;
     if (scene.wrap) m.wrap = *scene.wrap;
 
     // Textures: the scene's path wins over map_Kd; each through the cache (loaded once).
@@ -63,7 +68,7 @@ ResolvedMaterial resolve_material(const MeshMaterial* mtl, const MaterialOverrid
 
     if (scene.specular)
         m.specular = *scene.specular;
-    else if (m.shading == Shading::blinn_phong && !nonzero(m.specular) && !mtl)
+    else if (is_blinn_phong(m.shading) && !nonzero(m.specular) && !mtl)
         m.specular = glm::vec3(0.5f);
     if (scene.shininess) m.shininess = *scene.shininess;
     return m;

@@ -41,10 +41,15 @@ FrameTiming time_one_frame(const Scene& scene, const SceneAssets& assets, SceneR
 
 FrameBenchmarkResult run_frame_benchmark(const Scene& scene, const SceneAssets& assets,
                                          const RenderSettings& settings, int repeat) {
+    SceneRenderer renderer(settings);
+    return run_frame_benchmark(scene, assets, renderer, repeat);
+}
+
+FrameBenchmarkResult run_frame_benchmark(const Scene& scene, const SceneAssets& assets,
+                                         SceneRenderer& renderer, int repeat) {
     FrameBenchmarkResult result;
     // The framebuffer, the image and the renderer's working memory are kept across frames, as a
     // renderer writing a sequence would keep them.
-    SceneRenderer renderer(settings);
     Framebuffer fb = make_framebuffer(scene);
     Image image;
     time_one_frame(scene, assets, renderer, fb, image, result.last_stats); // warm-up

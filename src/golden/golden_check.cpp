@@ -19,6 +19,7 @@
 #include "brougham/frames/frame_render.hpp"
 #include "brougham/image/image_io.hpp"
 #include "brougham/render/scene_renderer.hpp"
+#include "brougham/render/shader_registry.hpp"
 #include "brougham/scene/scene_assets.hpp"
 #include "brougham/scene/scene_parser.hpp"
 
@@ -219,8 +220,9 @@ void check_frame(const FrameContext& c, const SceneAssets& assets, const std::st
 // Appends the scene's cases to run.scenes: one per checked frame, or one FILE ERROR named
 // after the stem when the scene cannot be parsed or loaded. A frame that cannot be rendered
 // is that frame's FILE ERROR; the other frames are still checked.
-void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options, MeshCache& cache,
-                 const fs::path& scratch, GoldenCheckRun& run) {
+void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options,
+                 const ShaderRegistry& shaders, MeshCache& cache, const fs::path& scratch,
+                 GoldenCheckRun& run) {
     Stopwatch case_time;
     SceneCheck first;
     first.scene_file = scene_file;
@@ -228,7 +230,7 @@ void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options, 
     first.name = first.stem;
     try {
         Diagnostics diagnostics;
-        const Scene scene = parse_scene_file(scene_file, diagnostics);
+        const Scene scene = parse_scene_file(scene_file, diagnostics, {}, shaders.catalog());
         first.thresholds = thresholds_for(scene.test);
         first.custom_thresholds =
             scene.test.fail || scene.test.fail_percent || scene.test.hard_fail || scene.test.warn;
@@ -236,7 +238,7 @@ void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options, 
         first.warnings = diagnostics.warnings();
         RenderSettings settings;
         settings.threads = options.threads;
-        SceneRenderer renderer(settings);
+        SceneRenderer renderer(settings, shaders);
         const FrameContext context{scene, options, first.thresholds, scratch, run, renderer};
         bool is_first = true;
         for (int frame : checked_frames(scene)) {
@@ -328,7 +330,8 @@ std::string golden_base_name(const Scene& scene, const std::string& stem, int fr
 }
 
 std::vector<fs::path> find_orphan_goldens(const fs::path& golden_dir,
-                                          const std::vector<fs::path>& scene_files) {
+                                          const std::vector<fs::path>& scene_files,
+                                          const ShaderCatalog& shaders) {
     std::set<fs::path> scenes(scene_files.begin(), scene_files.end());
     std::set<fs::path> folders;
     for (const fs::path& scene : scene_files)
@@ -345,7 +348,7 @@ std::vector<fs::path> find_orphan_goldens(const fs::path& golden_dir,
         const std::string stem = scene_file.stem().string();
         try {
             Diagnostics ignored;
-            const Scene scene = parse_scene_file(scene_file, ignored);
+            const Scene scene = parse_scene_file(scene_file, ignored, {}, shaders);
             for (int frame : checked_frames(scene))
                 names.insert(golden_base_name(scene, stem, frame));
         } catch (const std::exception&) {
@@ -379,12 +382,14 @@ GoldenCheckRun run_golden_check(const std::vector<fs::path>& scene_files,
     GoldenCheckRun run;
     ScratchFolder scratch;
     MeshCache cache;
+    const ShaderRegistry builtin;
+    const ShaderRegistry& shaders = options.shaders ? *options.shaders : builtin;
     for (std::size_t i = 0; i < scene_files.size(); ++i) {
         if (options.progress) options.progress(i, scene_files.size(), scene_files[i].stem());
-        check_scene(scene_files[i], options, cache, scratch.path(), run);
+        check_scene(scene_files[i], options, shaders, cache, scratch.path(), run);
     }
     if (options.progress) options.progress(scene_files.size(), scene_files.size(), "");
-    run.orphans = find_orphan_goldens(options.golden_dir, scene_files);
+    run.orphans = find_orphan_goldens(options.golden_dir, scene_files, shaders.catalog());
     return run;
 }
 

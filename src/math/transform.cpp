@@ -5,7 +5,10 @@
 namespace brougham {
 
 glm::mat4 Transform::world_from_object() const {
-    const glm::mat3 rotation = orientation.to_mat3();
+    return world_from_object_with(orientation.to_mat3());
+}
+
+glm::mat4 Transform::world_from_object_with(const glm::mat3& rotation) const {
     glm::mat4 m(1.0f);
     // Columns of R · S are R's columns scaled; the translation is the last column.
     for (int c = 0; c < 3; ++c) m[c] = glm::vec4(rotation[c] * scale[c], 0.0f);

@@ -2,6 +2,8 @@
 
 #include <memory>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -13,13 +15,11 @@
 #include "brougham/raster/reference_rasterizer.hpp"
 #include "brougham/raster/tiled_rasterizer.hpp"
 #include "brougham/render/rasterizer_choice.hpp"
-#include "brougham/shading/blinn_phong_shader.hpp"
+#include "brougham/render/shader_registry.hpp"
 #include "brougham/shading/depth_shader.hpp"
-#include "brougham/shading/lambert_shader.hpp"
 #include "brougham/shading/lighting.hpp"
 #include "brougham/shading/normals_shader.hpp"
 #include "brougham/shading/shadow_map.hpp"
-#include "brougham/shading/unlit_shader.hpp"
 
 namespace brougham {
 
@@ -54,46 +54,45 @@ struct ObjectDraw {
     raster::DrawSettings settings;
 };
 
-// One material range with the shader its material asks for (or the normals view).
+// One material range with the shader its material names in the registry (or the normals
+// override's built-in normals shader).
 template <class Rasterizer>
-void draw_range(Rasterizer& rasterizer, const Mesh& mesh, const ResolvedMaterial& material,
-                const LightUniforms& lights, const ObjectDraw& d, ShadingOverride view,
-                Framebuffer& fb, raster::DrawStats& stats) {
+void draw_range(Rasterizer& rasterizer, const ShaderRegistry& shaders, const Mesh& mesh,
+                const ResolvedMaterial& material, const LightUniforms& lights, const ObjectDraw& d,
+                ShadingOverride view, const SceneObject& object, std::size_t index, Framebuffer& fb,
+                raster::DrawStats& stats) {
     const SurfaceMaps maps = surface_maps(material);
-    const Shading shading = view == ShadingOverride::normals ? Shading::normals : material.shading;
-    switch (shading) {
-    case Shading::unlit:
-        rasterizer.draw(mesh, UnlitShader{d.clip_from_object, material.diffuse, maps}, d.settings,
-                        fb, stats);
-        break;
-    case Shading::normals:
+    if (view == ShadingOverride::normals) {
         rasterizer.draw(mesh, NormalsShader{d.clip_from_object, d.normal_matrix, maps}, d.settings,
                         fb, stats);
-        break;
-    case Shading::lambert:
-        rasterizer.draw(mesh,
-                        LambertShader{d.clip_from_object, d.normal_matrix, material.diffuse, lights,
-                                      d.world_from_object, maps},
-                        d.settings, fb, stats);
-        break;
-    case Shading::blinn_phong:
-        rasterizer.draw(mesh,
-                        BlinnPhongShader{d.clip_from_object, d.world_from_object, d.normal_matrix,
-                                         d.camera_position, material.diffuse, material.specular,
-                                         material.shininess, lights, maps},
-                        d.settings, fb, stats);
-        break;
+        return;
     }
+    const ShaderDraws* draws = shaders.find(material.shading);
+    if (!draws)
+        throw Error(object.where, "object." + std::to_string(index) + ".material.shading: '" +
+                                      material.shading +
+                                      "' is not a shader this renderer's registry holds");
+    const ShaderSchema& schema = *shaders.catalog().schema(material.shading);
+    const ShaderInputs in{d.clip_from_object,
+                          d.world_from_object,
+                          d.normal_matrix,
+                          d.camera_position,
+                          material,
+                          maps,
+                          lights,
+                          ShaderParameters(material.shading, schema, material.parameters)};
+    draws->draw(rasterizer, mesh, in, d.settings, fb, stats);
 }
 
 // The world-space corners of every object's mesh bounds: what shadow cameras are fitted to.
-std::vector<glm::vec3> caster_corners(const Scene& scene, const SceneAssets& assets) {
+std::vector<glm::vec3> caster_corners(const Scene& scene, const SceneAssets& assets,
+                                      const ReferenceHooks& hooks) {
     std::vector<glm::vec3> corners;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const MeshBounds bounds = mesh_bounds(*assets.objects[i].mesh);
         if (bounds.empty) continue;
         const glm::mat4 world_from_object =
-            world_from_object_of(scene.objects[i], assets.objects[i]);
+            world_from_object_of(scene.objects[i], assets.objects[i], hooks);
         for (int c = 0; c < 8; ++c) {
             const glm::vec3 p{c & 1 ? bounds.max.x : bounds.min.x,
                               c & 2 ? bounds.max.y : bounds.min.y,
@@ -108,12 +107,12 @@ std::vector<glm::vec3> caster_corners(const Scene& scene, const SceneAssets& ass
 // frame's rasterizer into a 1-sample depth buffer seen from the light.
 template <class Rasterizer>
 ShadowMap draw_shadow_map(Rasterizer& rasterizer, const Scene& scene, const SceneAssets& assets,
-                          const ShadowCamera& camera) {
+                          const ShadowCamera& camera, const ReferenceHooks& hooks) {
     Framebuffer depth(camera.size, camera.size, 1); // constructed cleared: depth 1
     raster::DrawStats stats;                        // the frame's counts leave the pass out
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const glm::mat4 world_from_object =
-            world_from_object_of(scene.objects[i], assets.objects[i]);
+            world_from_object_of(scene.objects[i], assets.objects[i], hooks);
         rasterizer.draw(*assets.objects[i].mesh,
                         DepthShader{camera.clip_from_world * world_from_object},
                         draw_settings_of(scene.objects[i], world_from_object, i), depth, stats);
@@ -124,9 +123,9 @@ ShadowMap draw_shadow_map(Rasterizer& rasterizer, const Scene& scene, const Scen
 // A shadow map for each directional light with `shadows = true`, its pointer set in `lights`.
 // The maps are owned by the returned vector (pointers stay valid: one allocation each).
 template <class Rasterizer>
-std::vector<std::unique_ptr<ShadowMap>> draw_shadow_maps(Rasterizer& rasterizer, const Scene& scene,
-                                                         const SceneAssets& assets,
-                                                         LightUniforms& lights) {
+std::vector<std::unique_ptr<ShadowMap>>
+draw_shadow_maps(Rasterizer& rasterizer, const Scene& scene, const SceneAssets& assets,
+                 const ReferenceHooks& hooks, LightUniforms& lights) {
     std::vector<std::unique_ptr<ShadowMap>> maps;
     std::vector<glm::vec3> corners;
     std::size_t directional = 0; // index into lights.directional (scene order)
@@ -134,20 +133,22 @@ std::vector<std::unique_ptr<ShadowMap>> draw_shadow_maps(Rasterizer& rasterizer,
         if (light.type != LightType::directional) continue;
         DirectionalLightUniform& uniform = lights.directional[directional++];
         if (!light.shadows) continue;
-        if (corners.empty()) corners = caster_corners(scene, assets);
+        if (corners.empty()) corners = caster_corners(scene, assets, hooks);
         const std::optional<ShadowCamera> camera =
             fit_shadow_camera(light.direction, corners, light.shadow_map_size);
         if (!camera) continue; // nothing casts: the light stays unshadowed
-        maps.push_back(
-            std::make_unique<ShadowMap>(draw_shadow_map(rasterizer, scene, assets, *camera)));
+        maps.push_back(std::make_unique<ShadowMap>(
+            draw_shadow_map(rasterizer, scene, assets, *camera, hooks)));
         uniform.shadow = maps.back().get();
     }
     return maps;
 }
 
 template <class Rasterizer>
-void draw_objects(Rasterizer& rasterizer, const Scene& scene, const SceneAssets& assets,
-                  const RenderSettings& settings, Framebuffer& fb, raster::DrawStats& stats) {
+void draw_objects(Rasterizer& rasterizer, const ShaderRegistry& shaders, const Scene& scene,
+                  const SceneAssets& assets, const RenderSettings& settings, Framebuffer& fb,
+                  raster::DrawStats& stats) {
+    const ReferenceHooks& hooks = settings.reference_hooks;
     const float aspect = float(fb.width()) / float(fb.height());
     const glm::mat4 clip_from_world = scene.camera.clip_from_world(aspect);
     LightUniforms lights = light_uniforms(scene.lights);
@@ -157,7 +158,7 @@ void draw_objects(Rasterizer& rasterizer, const Scene& scene, const SceneAssets&
     Stopwatch shadow_timer;
     const std::vector<std::unique_ptr<ShadowMap>> shadow_maps =
         settings.shading == ShadingOverride::none
-            ? draw_shadow_maps(rasterizer, scene, assets, lights)
+            ? draw_shadow_maps(rasterizer, scene, assets, hooks, lights)
             : std::vector<std::unique_ptr<ShadowMap>>{};
     if (!shadow_maps.empty()) stats.ms_shadow += shadow_timer.lap_ms();
 
@@ -166,7 +167,7 @@ void draw_objects(Rasterizer& rasterizer, const Scene& scene, const SceneAssets&
         const ObjectAssets& loaded = assets.objects[i];
         const Mesh& mesh = *loaded.mesh;
         ObjectDraw d;
-        d.world_from_object = world_from_object_of(object, loaded);
+        d.world_from_object = world_from_object_of(object, loaded, hooks);
         d.clip_from_object = clip_from_world * d.world_from_object;
         d.normal_matrix = normal_matrix_of(d.world_from_object);
         d.camera_position = camera_position;
@@ -174,20 +175,28 @@ void draw_objects(Rasterizer& rasterizer, const Scene& scene, const SceneAssets&
 
         // One draw per material range, in order (a mesh without ranges is one default draw).
         if (mesh.material_ranges.empty()) {
-            draw_range(rasterizer, mesh, loaded.materials.fallback, lights, d, settings.shading, fb,
-                       stats);
+            draw_range(rasterizer, shaders, mesh, loaded.materials.fallback, lights, d,
+                       settings.shading, object, i, fb, stats);
             continue;
         }
         for (const MaterialRange& range : mesh.material_ranges) {
             d.settings.first_triangle = range.first_triangle;
             d.settings.triangle_count = range.triangle_count;
-            draw_range(rasterizer, mesh, loaded.materials.of(range.material), lights, d,
-                       settings.shading, fb, stats);
+            draw_range(rasterizer, shaders, mesh, loaded.materials.of(range.material), lights, d,
+                       settings.shading, object, i, fb, stats);
         }
     }
 }
 
 } // namespace
+
+glm::mat4 world_from_object_of(const SceneObject& object, const ObjectAssets& loaded,
+                               const ReferenceHooks& hooks) {
+    if (!hooks.rotation_matrix) return world_from_object_of(object, loaded);
+    return object.transform.world_from_object_with(
+               hooks.rotation_matrix(object.transform.orientation)) *
+           loaded.object_from_mesh;
+}
 
 raster::DrawSettings draw_settings_of(const SceneObject& object, const glm::mat4& world_from_object,
                                       std::size_t index) {
@@ -219,7 +228,18 @@ Framebuffer make_framebuffer(const Scene& scene) {
 }
 
 SceneRenderer::SceneRenderer(const RenderSettings& settings)
-    : settings_(settings) {
+    : SceneRenderer(settings, ShaderRegistry()) {}
+
+SceneRenderer::SceneRenderer(const RenderSettings& settings, const ShaderRegistry& shaders)
+    : settings_(settings)
+    , shaders_(std::make_unique<const ShaderRegistry>(shaders)) {
+    const ReferenceHooks& hooks = settings.reference_hooks;
+    if (hooks.any() && settings.rasterizer != RasterizerKind::reference)
+        throw std::invalid_argument("reference hooks need the reference rasterizer (the tiled "
+                                    "rasterizer always runs brougham's own stages)");
+    if (bool(hooks.raster.edge_function) != bool(hooks.raster.is_top_left))
+        throw std::invalid_argument("the coverage hooks go together: set both edge_function and "
+                                    "is_top_left, or neither");
     if (settings.rasterizer == RasterizerKind::tiled)
         tiled_ = std::make_unique<raster::TiledRasterizer>(settings.threads);
 }
@@ -234,13 +254,18 @@ void SceneRenderer::render(const Scene& scene, const SceneAssets& assets, Frameb
     settings.shading = shading;
     fb.clear(glm::vec4(scene.image.background, 1.0f), settings.threads);
     with_chosen_rasterizer(*this, [&](auto& rasterizer) {
-        draw_objects(rasterizer, scene, assets, settings, fb, stats);
+        draw_objects(rasterizer, *shaders_, scene, assets, settings, fb, stats);
     });
 }
 
 void render_scene(const Scene& scene, const SceneAssets& assets, const RenderSettings& settings,
                   Framebuffer& fb, raster::DrawStats& stats) {
     SceneRenderer(settings).render(scene, assets, fb, stats);
+}
+
+void render_scene(const Scene& scene, const SceneAssets& assets, const RenderSettings& settings,
+                  const ShaderRegistry& shaders, Framebuffer& fb, raster::DrawStats& stats) {
+    SceneRenderer(settings, shaders).render(scene, assets, fb, stats);
 }
 
 } // namespace brougham

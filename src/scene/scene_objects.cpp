@@ -3,6 +3,8 @@
 
 #include "scene/scene_objects.hpp"
 
+#include <cstdint>
+#include <limits>
 #include <numbers>
 
 #include <glm/geometric.hpp>
@@ -45,18 +47,71 @@ std::optional<glm::vec3> scale(const TableReader& table, std::string_view name) 
     return s;
 }
 
-MaterialOverride read_material(const TableReader& object, const std::filesystem::path& folder) {
+// "between 1 and 16", ">= 0", "<= 1": a parameter's range as messages state it.
+std::string range_text(const ShaderParameter& p) {
+    if (p.min && p.max) return "between " + format_number(*p.min) + " and " + format_number(*p.max);
+    return p.min ? ">= " + format_number(*p.min) : "<= " + format_number(*p.max);
+}
+
+// One shader parameter's value, checked against its schema entry (type, then range).
+ParameterValue read_parameter(const TableReader& table, const ShaderParameter& p) {
+    const auto check_range = [&](double value) {
+        if ((p.min && value < *p.min) || (p.max && value > *p.max))
+            table.fail(p.name, "must be " + range_text(p) + " (got " + format_number(value) + ")");
+    };
+    switch (p.type) {
+    case ParameterType::number: {
+        const double value = *table.number(p.name);
+        check_range(value);
+        return static_cast<float>(value);
+    }
+    case ParameterType::integer: {
+        const std::int64_t value = *table.integer(p.name);
+        check_range(static_cast<double>(value));
+        if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max())
+            table.fail(p.name, "is beyond the integer range of a shader parameter (got " +
+                                   std::to_string(value) + ")");
+        return static_cast<int>(value);
+    }
+    case ParameterType::boolean:
+        return *table.boolean(p.name);
+    case ParameterType::color:
+        return *table.color(p.name);
+    }
+    return 0.0f;
+}
+
+// The material: its shader first, whose schema says which parameters may follow the keys
+// every material has (shader_schema.hpp).
+MaterialOverride read_material(const TableReader& object, const std::filesystem::path& folder,
+                               const ShaderCatalog& shaders) {
     MaterialOverride material;
     const auto table = object.subtable(
         "material", "a table { shading, color, texture, specular, shininess, wrap }");
     if (!table) return material;
-    table->allow_only({"shading", "color", "texture", "specular", "shininess", "wrap"});
-    // "blinn-phong" is docs/scene-format.md's spelling, "blinn_phong" the enum's: both work.
-    material.shading = table->choice<Shading>("shading", {{"unlit", Shading::unlit},
-                                                          {"lambert", Shading::lambert},
-                                                          {"blinn-phong", Shading::blinn_phong},
-                                                          {"blinn_phong", Shading::blinn_phong},
-                                                          {"normals", Shading::normals}});
+    const ShaderSchema* schema = nullptr;
+    if (const toml::node* node = table->find("shading")) {
+        // Aliases are stored as the shader's own name: "blinn_phong" reads as "blinn-phong".
+        const std::vector<std::string_view> names = shaders.names();
+        const std::string_view name =
+            names[table->reader().choice(*node, table->key("shading"), names)];
+        material.shading = std::string(*shaders.canonical(name));
+        schema = shaders.schema(name);
+    }
+    std::vector<std::string_view> known(std::begin(material_keys), std::end(material_keys));
+    if (schema)
+        for (const ShaderParameter& p : schema->parameters) known.push_back(p.name);
+    // A parameter of another shader is explained rather than "did you mean"-ed.
+    table->allow_only(known, [&](std::string_view key) -> std::optional<std::string> {
+        const std::vector<std::string_view> owners = shaders.shaders_with_parameter(key);
+        if (owners.empty()) return std::nullopt;
+        std::string list;
+        for (const std::string_view owner : owners)
+            list += (list.empty() ? "'" : ", '") + std::string(owner) + "'";
+        return "a parameter of the shader " + list + "; this material's shading is " +
+               (material.shading ? "'" + *material.shading + "'"
+                                 : std::string("not given (set shading to use it)"));
+    });
     material.color = table->color("color");
     material.texture = scene_path(*table, "texture", folder);
     material.specular = table->color("specular");
@@ -64,6 +119,9 @@ MaterialOverride read_material(const TableReader& object, const std::filesystem:
         material.shininess = static_cast<float>(*shininess);
     material.wrap =
         table->choice<WrapMode>("wrap", {{"repeat", WrapMode::repeat}, {"clamp", WrapMode::clamp}});
+    if (schema)
+        for (const ShaderParameter& p : schema->parameters)
+            if (table->has(p.name)) material.parameters[p.name] = read_parameter(*table, p);
     return material;
 }
 
@@ -106,7 +164,8 @@ std::optional<Spin> read_spin(const TableReader& object) {
 } // namespace
 
 std::vector<SceneObject> read_scene_objects(const TableReader& root,
-                                            const std::filesystem::path& folder) {
+                                            const std::filesystem::path& folder,
+                                            const ShaderCatalog& shaders) {
     if (!root.has("object")) root.fail("missing required [[object]] (a scene draws at least one)");
     std::vector<SceneObject> objects;
     for (const TableReader& table : root.tables("object")) {
@@ -127,7 +186,7 @@ std::vector<SceneObject> read_scene_objects(const TableReader& root,
                                                               {"flat", NormalsMode::flat},
                                                               {"smooth", NormalsMode::smooth}})
                              .value_or(NormalsMode::automatic);
-        object.material = read_material(table, folder);
+        object.material = read_material(table, folder, shaders);
         object.cull = table
                           .choice<CullMode>("cull", {{"back", CullMode::back},
                                                      {"front", CullMode::front},

@@ -228,7 +228,8 @@ GoldenTolerances read_test(const TableReader& root,
 } // namespace
 
 Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
-                       Diagnostics& diagnostics, std::span<const std::string> overrides) {
+                       Diagnostics& diagnostics, std::span<const std::string> overrides,
+                       const ShaderCatalog& shaders) {
     const std::string name = file.string();
     toml::table document;
     try {
@@ -255,14 +256,14 @@ Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
     scene.image = read_image(root);
     scene.camera = read_camera(root);
     scene.lights = read_lights(root);
-    scene.objects = read_scene_objects(root, file.parent_path());
+    scene.objects = read_scene_objects(root, file.parent_path(), shaders);
     scene.animation = read_animation(root);
     scene.test = read_test(root, scene.animation);
     return scene;
 }
 
 Scene parse_scene_file(const std::filesystem::path& file, Diagnostics& diagnostics,
-                       std::span<const std::string> overrides) {
+                       std::span<const std::string> overrides, const ShaderCatalog& shaders) {
     std::ifstream stream(file, std::ios::binary);
     if (!stream)
         throw Error(FileLoc{file.string()},
@@ -270,7 +271,7 @@ Scene parse_scene_file(const std::filesystem::path& file, Diagnostics& diagnosti
     std::ostringstream text;
     text << stream.rdbuf();
     if (stream.bad()) throw Error(FileLoc{file.string()}, "cannot read the scene file");
-    return parse_scene_text(text.str(), file, diagnostics, overrides);
+    return parse_scene_text(text.str(), file, diagnostics, overrides, shaders);
 }
 
 } // namespace brougham

@@ -145,6 +145,10 @@ std::size_t SceneReader::choice(const toml::node& node, std::string_view key,
     const std::string_view value = node.as_string()->get();
     for (std::size_t i = 0; i < names.size(); ++i)
         if (names[i] == value) return i;
+    if (const auto suggestion = nearest_key(value, names))
+        fail(node, key,
+             "unknown value '" + std::string(value) + "' (did you mean '" +
+                 std::string(*suggestion) + "'?)");
     fail(node, key,
          "unknown value '" + std::string(value) + "' (expected one of: " + allowed + ")");
 }
@@ -154,12 +158,19 @@ std::string TableReader::key(std::string_view name) const {
 }
 
 void TableReader::allow_only(std::initializer_list<std::string_view> known) const {
-    const std::span<const std::string_view> names(known.begin(), known.size());
+    allow_only(std::span<const std::string_view>(known.begin(), known.size()));
+}
+
+void TableReader::allow_only(std::span<const std::string_view> names,
+                             const UnknownKeyExplainer& explain) const {
     for (auto&& [name, node] : table_) {
         const std::string_view text = name.str();
         if (std::find(names.begin(), names.end(), text) != names.end()) continue;
         std::string message = "unknown key '" + std::string(text) + "' " + title_;
-        if (const auto suggestion = nearest_key(text, names)) {
+        const std::optional<std::string> reason = explain ? explain(text) : std::nullopt;
+        if (reason) {
+            message += " (" + *reason + ")";
+        } else if (const auto suggestion = nearest_key(text, names)) {
             message += " (did you mean '" + std::string(*suggestion) + "'?)";
         } else {
             std::string list;

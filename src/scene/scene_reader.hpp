@@ -7,7 +7,10 @@
 // path, arrays indexed from 0 ("object.0.orientation.angle"), the same path `--set` takes.
 
 #include <cstdint>
+#include <functional>
 #include <initializer_list>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -52,7 +55,8 @@ public:
     std::string string(const toml::node& node, std::string_view key) const;
     // An array of exactly 3 numbers, each finite and within float range.
     glm::vec3 vec3(const toml::node& node, std::string_view key) const;
-    // The index in `names` of a string value; otherwise fails listing the allowed names.
+    // The index in `names` of a string value; otherwise fails with the nearest name when one is
+    // close (nearest_key.hpp), else listing the allowed names.
     std::size_t choice(const toml::node& node, std::string_view key,
                        const std::vector<std::string_view>& names) const;
 
@@ -87,6 +91,11 @@ public:
 
     // Fails at the first key (in file order) not in `known`, suggesting the nearest known one.
     void allow_only(std::initializer_list<std::string_view> known) const;
+    // The same; `explain`, when given, may say instead why an unknown key does not belong here
+    // (the text in the message's parentheses; empty: the usual suggestion).
+    using UnknownKeyExplainer = std::function<std::optional<std::string>(std::string_view key)>;
+    void allow_only(std::span<const std::string_view> known,
+                    const UnknownKeyExplainer& explain = {}) const;
 
     const toml::node* find(std::string_view name) const { return table_.get(name); }
     bool has(std::string_view name) const { return table_.contains(name); }

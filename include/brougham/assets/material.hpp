@@ -4,8 +4,10 @@
 // several materials or objects is read once).
 //
 // Key by key (scene key ⟵ MTL key ⟵ default):
-//   shading    material.shading ⟵ blinn-phong when the MTL gives Ks ≠ 0 and Ns > 0, else
-//              lambert ⟵ lambert
+//   shading    material.shading (a shader's name, shader_schema.hpp) ⟵ blinn-phong when the
+//              MTL gives Ks ≠ 0 and Ns > 0, else lambert ⟵ lambert
+//   parameters the material's values for its shader's parameters (the scene's only; a shader
+//              reads a missing one as its schema's default)
 //   colour Kd  material.color   ⟵ Kd ⟵ 0.8 grey, or white when the material has a texture
 //   texture    material.texture (relative to the scene) ⟵ map_Kd (relative to its MTL) ⟵ none
 //   specular   material.specular ⟵ Ks ⟵ 0 (0.5 grey for blinn-phong without any Ks)
@@ -28,6 +30,7 @@
 #include <glm/vec3.hpp>
 
 #include "brougham/assets/mesh.hpp"
+#include "brougham/assets/shader_schema.hpp"
 #include "brougham/assets/texture.hpp"
 #include "brougham/assets/texture_cache.hpp"
 #include "brougham/assets/wrap_mode.hpp"
@@ -35,13 +38,12 @@
 
 namespace brougham {
 
-// The shading model: unlit (the colour as it is), Lambert, Blinn-Phong, or the world normal as
-// a colour (the normals view).
-enum class Shading { unlit, lambert, blinn_phong, normals };
-
-// The scene's inline material: each key present overrides the MTL's value.
+// The scene's inline material: each key present overrides the MTL's value. `shading` names a
+// shader (the built-in ones: shading_names in shader_schema.hpp; any other a renderer's
+// registry holds), `parameters` are the values the material gives that shader's parameters.
 struct MaterialOverride {
-    std::optional<Shading> shading;
+    std::optional<std::string> shading;
+    ParameterValues parameters;
     std::optional<glm::vec3> color; // linear RGB
     std::optional<std::filesystem::path> texture;
     std::optional<glm::vec3> specular;
@@ -50,8 +52,9 @@ struct MaterialOverride {
 };
 
 struct ResolvedMaterial {
-    std::string name; // the MTL name, empty for the default material
-    Shading shading = Shading::lambert;
+    std::string name;                             // the MTL name, empty for the default material
+    std::string shading{shading_names::lambert};  // the shader's name (as the scene gives it)
+    ParameterValues parameters;                   // for the shader's parameters (shader_schema.hpp)
     glm::vec3 diffuse{0.8f, 0.8f, 0.8f};          // Kd, linear
     glm::vec3 specular{0, 0, 0};                  // Ks
     float shininess = 32.0f;                      // Ns

@@ -30,9 +30,12 @@ struct FrameBenchmarkResult {
     raster::DrawStats last_stats;    // the counts of the last frame
 };
 
-// Draws `repeat` (≥ 1) measured frames after one warm-up frame.
+// Draws `repeat` (≥ 1) measured frames after one warm-up frame, with a renderer of its own
+// (the built-in shaders) or with `renderer` (its settings and its shaders).
 FrameBenchmarkResult run_frame_benchmark(const Scene& scene, const SceneAssets& assets,
                                          const RenderSettings& settings, int repeat);
+FrameBenchmarkResult run_frame_benchmark(const Scene& scene, const SceneAssets& assets,
+                                         SceneRenderer& renderer, int repeat);
 
 // The median (mean of the middle two for an even count) of `member` over the frames.
 double median_ms(const std::vector<FrameTiming>& frames, double FrameTiming::*member);

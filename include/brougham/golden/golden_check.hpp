@@ -41,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "brougham/assets/shader_schema.hpp"
 #include "brougham/golden/image_compare.hpp"
 #include "brougham/scene/scene.hpp"
 
@@ -83,11 +84,16 @@ struct SceneCheck {
     int width = 0, height = 0;
 };
 
+class ShaderRegistry;
+
 struct GoldenCheckOptions {
     std::filesystem::path golden_dir; // must exist and be a folder
     std::filesystem::path report_dir; // must exist and be writable (the caller creates it)
     int threads = 0;                  // rasterizer threads, 0 = all cores
     bool update = false;              // rewrite failing and missing goldens
+    // The shaders scenes may name, parsed against its catalog and drawn with it (not owned; it
+    // must outlive the run). Null: the built-in shaders.
+    const ShaderRegistry* shaders = nullptr;
     // Called before each scene (index in [0, total)) and once more with index == total.
     std::function<void(std::size_t index, std::size_t total, const std::string& stem)> progress;
 };
@@ -121,9 +127,11 @@ std::string golden_base_name(const Scene& scene, const std::string& stem, int fr
 GoldenCheckRun run_golden_check(const std::vector<std::filesystem::path>& scene_files,
                                 const GoldenCheckOptions& options);
 
-// The orphans of `golden_dir` given the scene files checked (see above), sorted.
+// The orphans of `golden_dir` given the scene files checked (see above), sorted; the scenes are
+// parsed against `shaders`.
 std::vector<std::filesystem::path>
 find_orphan_goldens(const std::filesystem::path& golden_dir,
-                    const std::vector<std::filesystem::path>& scene_files);
+                    const std::vector<std::filesystem::path>& scene_files,
+                    const ShaderCatalog& shaders = builtin_shader_catalog());
 
 } // namespace brougham

@@ -16,6 +16,10 @@ struct Transform {
 
     // T · R · S, mapping object-space points to world space (column vectors).
     glm::mat4 world_from_object() const;
+    // T · rotation · S: the same product with a rotation matrix made elsewhere (a course
+    // exercise's own quaternion-to-matrix function); world_from_object() is this with
+    // orientation.to_mat3().
+    glm::mat4 world_from_object_with(const glm::mat3& rotation) const;
 
     // Inverse transpose of the upper 3×3 of world_from_object(): maps object normals to world
     // normals that stay perpendicular to surfaces under non-uniform scale (not unit length).

@@ -7,6 +7,10 @@
 //   primitive stage  assemble, drop non-finite, clip, snap, cull, set up  (primitive_stage.hpp)
 //   raster stage     every sample of the triangle's pixel box: inside all three edges? (below)
 //   pixel stage      early depth, shade at the pixel centre, write        (pixel_stage.hpp)
+//
+// A rasterizer made with ReferenceRasterHooks (reference_hooks.hpp) runs a course exercise's
+// coverage or interpolation function in place of its own raster or pixel stage; without hooks
+// (the default) it runs only its own.
 
 #include <vector>
 
@@ -17,12 +21,19 @@
 #include "brougham/raster/framebuffer.hpp"
 #include "brougham/raster/pixel_stage.hpp"
 #include "brougham/raster/primitive_stage.hpp"
+#include "brougham/raster/reference_hooks.hpp"
 #include "brougham/raster/vertex_stage.hpp"
 
 namespace brougham::raster {
 
 class ReferenceRasterizer {
 public:
+    ReferenceRasterizer() = default;
+    explicit ReferenceRasterizer(const ReferenceRasterHooks& hooks)
+        : hooks_(hooks) {}
+
+    const ReferenceRasterHooks& hooks() const { return hooks_; }
+
     template <Shader S>
     void draw(const Mesh& mesh, const S& shader, const DrawSettings& settings, Framebuffer& fb,
               DrawStats& stats) const {
@@ -38,7 +49,11 @@ public:
         run_primitive_stage(vertices.data(), mesh.indices.data(), first, last, viewport, settings,
                             varyings_read_by(shader), stats, [&](const auto& tri) {
                                 Stopwatch raster_timer;
-                                rasterize(shader, tri, settings, target, stats);
+                                if (hooks_.any())
+                                    rasterize_with_hooks(hooks_, shader, tri, settings, target,
+                                                         stats);
+                                else
+                                    rasterize(shader, tri, settings, target, stats);
                                 ms_raster += raster_timer.lap_ms();
                             });
         stats.ms_clip_setup += timer.lap_ms() - ms_raster;
@@ -55,6 +70,9 @@ public:
                 if (const std::uint32_t mask = coverage_mask(tri, x, y, target.samples))
                     shade_pixel(shader, tri, x, y, mask, settings, target, stats.fragments);
     }
+
+private:
+    ReferenceRasterHooks hooks_;
 };
 
 } // namespace brougham::raster

@@ -11,14 +11,15 @@
 namespace brougham {
 
 // Calls draw(rasterizer) with the rasterizer `renderer`'s settings chose: the tiled one it
-// keeps (its threads and working memory), or the stateless reference rasterizer.
+// keeps (its threads and working memory), or the reference rasterizer with the settings'
+// hooks (none by default).
 template <class Draw>
 void with_chosen_rasterizer(SceneRenderer& renderer, Draw&& draw) {
     if (raster::TiledRasterizer* tiled = renderer.tiled_rasterizer()) {
         draw(*tiled);
         return;
     }
-    const raster::ReferenceRasterizer reference;
+    const raster::ReferenceRasterizer reference(renderer.settings().reference_hooks.raster);
     draw(reference);
 }
 

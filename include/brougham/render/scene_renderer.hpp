@@ -1,12 +1,17 @@
 #pragma once
-// Draws a loaded scene into a framebuffer: for each object, its matrices and its shader, then
-// one draw on the chosen rasterizer.
+// Draws a loaded scene into a framebuffer: for each object, its matrices, then per material
+// range the shader its material names, looked up in the renderer's ShaderRegistry
+// (shader_registry.hpp), and one draw on the chosen rasterizer.
 
 #include <memory>
 
+#include <glm/mat3x3.hpp>
+
+#include "brougham/math/quaternion.hpp"
 #include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/draw_stats.hpp"
 #include "brougham/raster/framebuffer.hpp"
+#include "brougham/raster/reference_hooks.hpp"
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_assets.hpp"
 
@@ -20,10 +25,24 @@ enum class ShadingOverride {
     normals // every object shows its world normal as (n + 1) / 2 (the `normals` view)
 };
 
+// A course exercise's functions in place of brougham's own along the reference rasterizer's
+// path (exercises/README.md); null hooks are brougham's own. The tiled rasterizer stays the
+// library's: SceneRenderer refuses hooks with it.
+struct ReferenceHooks {
+    // Each object's rotation matrix from its orientation, in place of Quaternion::to_mat3
+    // (exercise 1): world_from_object = T · rotation_matrix(q) · S (times the fit matrix), in
+    // the colour and the shadow passes.
+    glm::mat3 (*rotation_matrix)(const Quaternion& orientation) = nullptr;
+    raster::ReferenceRasterHooks raster; // coverage, interpolation (exercises 2, 3)
+
+    bool any() const { return rotation_matrix || raster.any(); }
+};
+
 struct RenderSettings {
     RasterizerKind rasterizer = RasterizerKind::tiled;
     int threads = 0; // tiled only; 0 = the hardware thread count
     ShadingOverride shading = ShadingOverride::none;
+    ReferenceHooks reference_hooks; // reference rasterizer only
 };
 
 // The rasterizer's cull mode for a scene object's `cull`.
@@ -39,6 +58,9 @@ raster::DrawSettings draw_settings_of(const SceneObject& object, const glm::mat4
 inline glm::mat4 world_from_object_of(const SceneObject& object, const ObjectAssets& loaded) {
     return object.transform.world_from_object() * loaded.object_from_mesh;
 }
+// The same with the rotation made by `hooks.rotation_matrix` when it is set.
+glm::mat4 world_from_object_of(const SceneObject& object, const ObjectAssets& loaded,
+                               const ReferenceHooks& hooks);
 
 // The threads the tiled rasterizer uses when asked for `requested` (≤ 0: all cores).
 int rasterizer_thread_count(int requested);
@@ -50,18 +72,27 @@ Framebuffer make_framebuffer(const Scene& scene);
 namespace raster {
 class TiledRasterizer;
 }
+class ShaderRegistry;
 
-// Draws scenes with one set of settings, frame after frame. It keeps the tiled rasterizer — its
-// threads and its working memory — between frames, so a sequence or a benchmark does not pay
-// for them again each frame. One frame at a time.
+// Draws scenes with one set of settings and one set of shaders, frame after frame. It keeps
+// the tiled rasterizer — its threads and its working memory — between frames, so a sequence or
+// a benchmark does not pay for them again each frame. One frame at a time.
+//
+// A material's `shading` names a shader of the renderer's registry (by default the built-in
+// ones); a name the registry does not hold is an Error naming the object and the name. The
+// normals override draws every object with the built-in normals shader.
 class SceneRenderer {
 public:
-    explicit SceneRenderer(const RenderSettings& settings);
+    // Throws std::invalid_argument when settings.reference_hooks are set with the tiled
+    // rasterizer, or only one of the two coverage hooks is.
+    explicit SceneRenderer(const RenderSettings& settings); // the built-in shaders
+    SceneRenderer(const RenderSettings& settings, const ShaderRegistry& shaders); // a copy
     ~SceneRenderer();
     SceneRenderer(SceneRenderer&&) noexcept;
     SceneRenderer& operator=(SceneRenderer&&) noexcept;
 
     const RenderSettings& settings() const { return settings_; }
+    const ShaderRegistry& shaders() const { return *shaders_; }
     // The tiled rasterizer it keeps, for draws with other shaders (the uv and barycentric
     // views); null when the settings ask for the reference rasterizer.
     raster::TiledRasterizer* tiled_rasterizer() { return tiled_.get(); }
@@ -77,11 +108,14 @@ public:
 
 private:
     RenderSettings settings_;
+    std::unique_ptr<const ShaderRegistry> shaders_;
     std::unique_ptr<raster::TiledRasterizer> tiled_; // null for the reference rasterizer
 };
 
-// One frame with a renderer of its own: SceneRenderer(settings).render(…).
+// One frame with a renderer of its own: SceneRenderer(settings[, shaders]).render(…).
 void render_scene(const Scene& scene, const SceneAssets& assets, const RenderSettings& settings,
                   Framebuffer& fb, raster::DrawStats& stats);
+void render_scene(const Scene& scene, const SceneAssets& assets, const RenderSettings& settings,
+                  const ShaderRegistry& shaders, Framebuffer& fb, raster::DrawStats& stats);
 
 } // namespace brougham

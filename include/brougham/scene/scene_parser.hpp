@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "brougham/assets/shader_schema.hpp"
 #include "brougham/core/diagnostics.hpp"
 #include "brougham/scene/scene.hpp"
 
@@ -18,11 +19,19 @@ namespace brougham {
 // `object.0.orientation.angle=45`, `camera.projection="orthographic"`), applied in order to
 // the document before validation. Messages about an overridden value are located at
 // "--set <text>" instead of file:line:col.
+//
+// `shaders` are the shaders a material may name (`shading`) with their parameters: an unknown
+// name, an unknown parameter, or a value of the wrong type or out of range is a located error
+// like any other. A renderer's registry gives its catalog (ShaderRegistry::catalog(),
+// render/shader_registry.hpp); the default knows the built-in shaders only. Names are stored
+// as the shader's own (an alias such as "blinn_phong" becomes "blinn-phong").
 Scene parse_scene_file(const std::filesystem::path& file, Diagnostics& diagnostics,
-                       std::span<const std::string> overrides = {});
+                       std::span<const std::string> overrides = {},
+                       const ShaderCatalog& shaders = builtin_shader_catalog());
 
 // The same for text in memory; `file` names it in messages and anchors relative paths.
 Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
-                       Diagnostics& diagnostics, std::span<const std::string> overrides = {});
+                       Diagnostics& diagnostics, std::span<const std::string> overrides = {},
+                       const ShaderCatalog& shaders = builtin_shader_catalog());
 
 } // namespace brougham
