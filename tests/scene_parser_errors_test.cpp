@@ -137,7 +137,7 @@ const MalformedScene malformed_scenes[] = {
     {"LookAtAndOrientation", CAMERA "orientation = { axis = [0, 1, 0], angle = 30 }\n" OBJECT,
      "scene.toml:4:15: camera.orientation: give either look_at or orientation, not both"},
 
-    // Unknown enum values list the allowed ones.
+    // Unknown enum values suggest the nearest allowed one, else list them all.
     {"UnknownProjection", CAMERA "projection = \"fisheye\"\n" OBJECT,
      "scene.toml:4:14: camera.projection: unknown value 'fisheye' (expected one of: perspective, "
      "orthographic)"},
@@ -149,6 +149,15 @@ const MalformedScene malformed_scenes[] = {
     {"UnknownShading", CAMERA OBJECT "material = { shading = \"phong\" }\n",
      "scene.toml:6:24: object.0.material.shading: unknown value 'phong' (expected one of: unlit, "
      "lambert, blinn-phong, blinn_phong, normals)"},
+    {"UnknownShadingSuggestsNearest", CAMERA OBJECT "material = { shading = \"lamber\" }\n",
+     "scene.toml:6:24: object.0.material.shading: unknown value 'lamber' (did you mean "
+     "'lambert'?)"},
+    {"UnknownCullSuggestsNearest", CAMERA OBJECT "cull = \"bakc\"\n",
+     "scene.toml:6:8: object.0.cull: unknown value 'bakc' (did you mean 'back'?)"},
+    {"ParameterNoBuiltInShaderHas",
+     CAMERA OBJECT "material = { shading = \"lambert\", bands = 4 }\n",
+     "scene.toml:6:35: unknown key 'bands' in object.0.material (known keys: shading, color, "
+     "texture, specular, shininess, wrap)"},
     {"UnknownWrap", CAMERA OBJECT "material = { wrap = \"mirror\" }\n",
      "scene.toml:6:21: object.0.material.wrap: unknown value 'mirror' (expected one of: repeat, "
      "clamp)"},

@@ -1,7 +1,9 @@
 #pragma once
 // A worked example for docs/write-your-own-shader.md: a toon (cel) shader written outside the
-// library, using only the public shader interface. It is compiled and tested in CI by
-// tests/shading_example_shader_test.cpp, on both rasterizers.
+// library, using only the public shader interface, and ready for a ShaderRegistry: `from` makes
+// it from a scene's material, `schema` declares the parameters a scene may give it. It is
+// compiled and tested in CI by tests/shading_example_shader_test.cpp (on both rasterizers) and
+// tests/shader_registry_test.cpp (drawn from a scene by name, with parameters).
 //
 // The look: Lambert's n·l cut into `bands` flat steps, plus a dark rim where the surface turns
 // away from the viewer — the classic cartoon shading.
@@ -14,6 +16,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "brougham/raster/shader.hpp"
+#include "brougham/render/shader_registry.hpp"
 
 namespace toon {
 
@@ -52,9 +55,32 @@ struct ToonShader {
         const float level = std::ceil(diffuse * float(bands)) / float(bands);
         return {color * std::max(level, 1.0f / float(bands)), 1.0f};
     }
+
+    // 5. The parameters a scene's material may give: material = { shading = "toon", bands = 4 }.
+    static brougham::ShaderSchema schema() {
+        return {{brougham::ShaderParameter::integer("bands", 3, 1, 16),
+                 brougham::ShaderParameter::number("rim", 0.25f, 0.0, 1.0)}};
+    }
+
+    // 6. The uniforms from one draw's inputs: what ShaderRegistry::add<ToonShader> calls for
+    // each material range it draws. The light is the scene's first directional one.
+    static ToonShader from(const brougham::ShaderInputs& in) {
+        ToonShader s;
+        s.clip_from_object = in.clip_from_object;
+        s.world_from_object = in.world_from_object;
+        s.normal_matrix = in.normal_matrix;
+        s.camera_position = in.camera_position;
+        if (!in.lights.directional.empty()) s.to_light = in.lights.directional.front().to_light;
+        s.color = in.material.diffuse;
+        s.bands = in.parameters.integer("bands");
+        s.rim = in.parameters.number("rim");
+        return s;
+    }
 };
 
-// The compiler checks the contract: a ToonShader can be handed to either rasterizer.
+// The compiler checks the contract: a ToonShader can be handed to either rasterizer, and to
+// ShaderRegistry::add<ToonShader>(name, schema).
 static_assert(brougham::raster::Shader<ToonShader>);
+static_assert(brougham::ShaderFromInputs<ToonShader>);
 
 } // namespace toon
