@@ -2,6 +2,8 @@
 # Renders every picture docs/ shows into docs/images/, with the project's own binary, so the
 # docs never carry pasted pictures:
 #     docs/render_docs_images.sh [path/to/brougham]      (default: build/brougham)
+# The brougham given must sit in its build folder: the shader page's program is built against
+# that build, installed into a scratch prefix.
 # Needs oiiotool (openimageio-tools) for the close-ups and contact sheets. Pictures are small
 # (320 px wide) to keep the repository light; rerun after a change that alters them.
 set -eu
@@ -57,5 +59,17 @@ for f in 0000 0008 0016 0024 0032 0040 0048; do
     set -- "$@" "$tmp/sheet_$f.png"
 done
 oiiotool "$@" --mosaic:pad=2 1x7 -o "$out/gimbal_contact_sheet.png"
+
+# docs/write-your-own-shader.md: the page's program, followed as the page says (and as
+# tests/install/run_doc_example.cmake does): brougham installed into a prefix, the page's files
+# and a mesh in an empty folder, built against the package, run on the page's scene.
+build=$(dirname "$brougham")
+cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
+mkdir "$tmp/my_toon"
+cp "$here"/examples/toon/* "$scenes/meshes/torus.obj" "$tmp/my_toon/"
+cmake -S "$tmp/my_toon" -B "$tmp/my_toon/build" -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON >/dev/null
+cmake --build "$tmp/my_toon/build" >/dev/null
+"$tmp/my_toon/build/my_toon" "$tmp/my_toon/toon.toml" "$out/toon.png"
 
 echo "wrote $(ls "$out" | wc -l) images to $out"

@@ -16,7 +16,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "../docs/examples/toon_shader.hpp"
+#include "../docs/examples/toon/toon_shader.hpp"
 #include "brougham/assets/mesh_cache.hpp"
 #include "brougham/math/transform.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"

@@ -1,4 +1,4 @@
-// The "write your own shader" example (docs/examples/toon_shader.hpp) builds against the public
+// The "write your own shader" example (docs/examples/toon/toon_shader.hpp) builds against the public
 // headers, draws on both rasterizers bit for bit, and gives the bands it promises. Also: the
 // built-in textured Blinn-Phong with point lights is bit-identical on both rasterizers, and a
 // mesh drawn as triangle sub-ranges equals the mesh drawn whole.
@@ -11,7 +11,7 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "../docs/examples/toon_shader.hpp"
+#include "../docs/examples/toon/toon_shader.hpp"
 #include "brougham/assets/mesh_loader.hpp"
 #include "brougham/assets/texture.hpp"
 #include "brougham/core/diagnostics.hpp"
