@@ -1,0 +1,91 @@
+# The course's exercises (exercises/README.md): four graded steps, each a skeleton to fill in,
+# its checks (ctest -L exercise-<n>) and a golden picture the student's function must draw.
+# Built either way:
+#   - inside brougham's build:   cmake -S . -B build -DBROUGHAM_BUILD_EXERCISES=ON
+#   - on their own, against an installed brougham:
+#                                cmake -S exercises -B build-exercises -DCMAKE_PREFIX_PATH=<prefix>
+# With -DBROUGHAM_EXERCISE_SOLUTIONS=ON brougham's own functions (exercises/solutions/) stand
+# in for the skeletons, every exercise passes, and the grading checks (label `grading`, see
+# exercises/grading/) show that the checks fail the classic wrong answers.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  cmake_minimum_required(VERSION 3.25)
+  project(brougham_exercises LANGUAGES CXX)
+  set(CMAKE_CXX_STANDARD 20)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  find_package(brougham 0.2 REQUIRED)
+  # The installed package lives in <prefix>/<libdir>/cmake/brougham; the executable in <prefix>/bin.
+  find_program(BROUGHAM_EXECUTABLE brougham HINTS "${brougham_DIR}/../../../bin" NO_DEFAULT_PATH
+               REQUIRED)
+  set(exercise_brougham ${BROUGHAM_EXECUTABLE})
+  set(exercise_library brougham::brougham_core)
+  enable_testing()
+else()
+  set(exercise_brougham $<TARGET_FILE:brougham>)
+  set(exercise_library brougham_core)
+endif()
+
+option(BROUGHAM_EXERCISE_SOLUTIONS
+       "Build brougham's own functions in place of the exercises' skeletons (exercises/solutions/)"
+       OFF)
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(exercise_common STATIC common/render_exercise.cpp)
+target_include_directories(exercise_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(exercise_common PUBLIC ${exercise_library})
+
+# brougham_exercise(<n> <folder> STUDENT <file>... [COMPARE <brougham compare option>...])
+#   exercise_<n>_student  the student's file(s) from <folder>/, or from solutions/<folder>/
+#   exercise_<n>_checks   <folder>/checks.cpp, one CTest test per check: exercise-<n>.<Check>
+#   exercise_<n>_render   <folder>/render.cpp; the test exercise-<n>.golden draws
+#                         <folder>/scene.toml with it and compares with <folder>/golden.png
+# All of an exercise's tests carry the label exercise-<n>.
+function(brougham_exercise number folder)
+  cmake_parse_arguments(arg "" "" "STUDENT;COMPARE" ${ARGN})
+  set(dir ${CMAKE_CURRENT_SOURCE_DIR}/${folder})
+  if(BROUGHAM_EXERCISE_SOLUTIONS)
+    set(from ${CMAKE_CURRENT_SOURCE_DIR}/solutions/${folder})
+  else()
+    set(from ${dir})
+  endif()
+  list(TRANSFORM arg_STUDENT PREPEND ${from}/)
+  add_library(exercise_${number}_student STATIC ${arg_STUDENT})
+  target_include_directories(exercise_${number}_student PUBLIC ${dir})
+  target_link_libraries(exercise_${number}_student PUBLIC exercise_common)
+
+  add_executable(exercise_${number}_checks ${dir}/checks.cpp)
+  target_link_libraries(exercise_${number}_checks PRIVATE exercise_${number}_student
+                                                          GTest::gtest_main)
+  target_compile_definitions(exercise_${number}_checks PRIVATE
+                             EXERCISE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(exercise_${number}_checks TEST_PREFIX exercise-${number}.
+                       DISCOVERY_TIMEOUT 60 PROPERTIES LABELS exercise-${number})
+
+  add_executable(exercise_${number}_render ${dir}/render.cpp)
+  target_link_libraries(exercise_${number}_render PRIVATE exercise_${number}_student)
+  add_test(NAME exercise-${number}.golden
+           COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:exercise_${number}_render>
+                   -DBROUGHAM=${exercise_brougham} -DSCENE=${dir}/scene.toml
+                   -DGOLDEN=${dir}/golden.png -DOUT=${CMAKE_CURRENT_BINARY_DIR}/exercise-${number}.png
+                   "-DCOMPARE=${arg_COMPARE}" -P ${CMAKE_CURRENT_SOURCE_DIR}/common/golden_test.cmake)
+  set_tests_properties(exercise-${number}.golden PROPERTIES LABELS exercise-${number} TIMEOUT 120)
+endfunction()
+
+brougham_exercise(1 1-quaternion-matrix STUDENT rotation_matrix.cpp)
+# Overdraw counts are whole numbers of fragments, one 8-bit code apart: no tolerance at all.
+brougham_exercise(2 2-edge-functions STUDENT edge_function.cpp
+                  COMPARE --fail 0 --fail-percent 0 --warn 0)
+# The textbook form rounds differently from brougham's planes: brougham's own is one 8-bit code
+# off on a few dozen pixels of check edges, so one code passes (--warn at the --fail default)
+# and so do a few pixels beyond it; screen-space interpolation fails a quarter of the image.
+brougham_exercise(3 3-perspective-interpolation STUDENT perspective_correct.cpp
+                  COMPARE --warn 0.004 --fail-percent 0.5)
+brougham_exercise(4 4-blinn-phong STUDENT my_blinn_phong.cpp)
+
+if(BROUGHAM_EXERCISE_SOLUTIONS)
+  add_subdirectory(grading)
+endif()
