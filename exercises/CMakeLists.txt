@@ -43,7 +43,9 @@ target_link_libraries(exercise_common PUBLIC ${exercise_library})
 #   exercise_<n>_checks   <folder>/checks.cpp, one CTest test per check: exercise-<n>.<Check>
 #   exercise_<n>_render   <folder>/render.cpp; the test exercise-<n>.golden draws
 #                         <folder>/scene.toml with it and compares with <folder>/golden.png
-# All of an exercise's tests carry the label exercise-<n>.
+# All of an exercise's tests carry the label exercise-<n>. The checks and the renderer are
+# compiled once (exercise_<n>_checks_objects, exercise_<n>_render_objects) and linked with
+# whichever answer: the student's, and in the grading build the known answers of grading/.
 function(brougham_exercise number folder)
   cmake_parse_arguments(arg "" "" "STUDENT;COMPARE" ${ARGN})
   set(dir ${CMAKE_CURRENT_SOURCE_DIR}/${folder})
@@ -53,19 +55,26 @@ function(brougham_exercise number folder)
     set(from ${dir})
   endif()
   list(TRANSFORM arg_STUDENT PREPEND ${from}/)
+  add_library(exercise_${number}_interface INTERFACE)
+  target_include_directories(exercise_${number}_interface INTERFACE ${dir})
+  target_link_libraries(exercise_${number}_interface INTERFACE exercise_common)
   add_library(exercise_${number}_student STATIC ${arg_STUDENT})
-  target_include_directories(exercise_${number}_student PUBLIC ${dir})
-  target_link_libraries(exercise_${number}_student PUBLIC exercise_common)
+  target_link_libraries(exercise_${number}_student PUBLIC exercise_${number}_interface)
 
-  add_executable(exercise_${number}_checks ${dir}/checks.cpp)
+  add_library(exercise_${number}_checks_objects OBJECT ${dir}/checks.cpp)
+  target_link_libraries(exercise_${number}_checks_objects PUBLIC exercise_${number}_interface
+                                                                 GTest::gtest)
+  target_compile_definitions(exercise_${number}_checks_objects PRIVATE
+                             EXERCISE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_executable(exercise_${number}_checks $<TARGET_OBJECTS:exercise_${number}_checks_objects>)
   target_link_libraries(exercise_${number}_checks PRIVATE exercise_${number}_student
                                                           GTest::gtest_main)
-  target_compile_definitions(exercise_${number}_checks PRIVATE
-                             EXERCISE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(exercise_${number}_checks TEST_PREFIX exercise-${number}.
                        DISCOVERY_TIMEOUT 60 PROPERTIES LABELS exercise-${number})
 
-  add_executable(exercise_${number}_render ${dir}/render.cpp)
+  add_library(exercise_${number}_render_objects OBJECT ${dir}/render.cpp)
+  target_link_libraries(exercise_${number}_render_objects PUBLIC exercise_${number}_interface)
+  add_executable(exercise_${number}_render $<TARGET_OBJECTS:exercise_${number}_render_objects>)
   target_link_libraries(exercise_${number}_render PRIVATE exercise_${number}_student)
   add_test(NAME exercise-${number}.golden
            COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:exercise_${number}_render>
@@ -73,18 +82,22 @@ function(brougham_exercise number folder)
                    -DGOLDEN=${dir}/golden.png -DOUT=${CMAKE_CURRENT_BINARY_DIR}/exercise-${number}.png
                    "-DCOMPARE=${arg_COMPARE}" -P ${CMAKE_CURRENT_SOURCE_DIR}/common/golden_test.cmake)
   set_tests_properties(exercise-${number}.golden PROPERTIES LABELS exercise-${number} TIMEOUT 120)
+  set(exercise_${number}_dir ${dir} PARENT_SCOPE)
+  set(exercise_${number}_compare ${arg_COMPARE} PARENT_SCOPE)
 endfunction()
 
-brougham_exercise(1 1-quaternion-matrix STUDENT rotation_matrix.cpp)
+# A right answer written otherwise than brougham's rounds differently: one 8-bit code on a few
+# pixels, which passes (--warn at the --fail default of 0.004, just above one code).
+brougham_exercise(1 1-quaternion-matrix STUDENT rotation_matrix.cpp COMPARE --warn 0.004)
 # Overdraw counts are whole numbers of fragments, one 8-bit code apart: no tolerance at all.
 brougham_exercise(2 2-edge-functions STUDENT edge_function.cpp
                   COMPARE --fail 0 --fail-percent 0 --warn 0)
-# The textbook form rounds differently from brougham's planes: brougham's own is one 8-bit code
-# off on a few dozen pixels of check edges, so one code passes (--warn at the --fail default)
-# and so do a few pixels beyond it; screen-space interpolation fails a quarter of the image.
+# Each pixel shows a light or a dark square: a right answer rounding otherwise than brougham's
+# may put a pixel on a square's edge into its neighbour, so 0.5 % of the pixels may differ
+# (screen-space interpolation changes 17 %).
 brougham_exercise(3 3-perspective-interpolation STUDENT perspective_correct.cpp
-                  COMPARE --warn 0.004 --fail-percent 0.5)
-brougham_exercise(4 4-blinn-phong STUDENT my_blinn_phong.cpp)
+                  COMPARE --fail-percent 0.5)
+brougham_exercise(4 4-blinn-phong STUDENT my_blinn_phong.cpp COMPARE --warn 0.004)
 
 if(BROUGHAM_EXERCISE_SOLUTIONS)
   add_subdirectory(grading)

@@ -1,9 +1,10 @@
 // Exercise 4's checks (ctest -L exercise-4): student::MyBlinnPhong against brougham's
 // BlinnPhongShader — the uniforms `from` takes, vertex() exactly, fragment() on random
 // fragments and on the cases where a plausible mistake shows, and a whole scene drawn through
-// the registry. Colours are compared within 256 ULPs of the larger of the two values (or of
-// 1/1024, near black): pow(n·h, Ns) turns one ULP of difference in n·h into Ns ULPs in the
-// highlight, and 256 ULPs is still a thousand times finer than one step of an 8-bit image.
+// the registry. Colours are compared within 1024 ULPs of the larger of the two values (or of
+// 1/1024, near black): a sound shader written otherwise than brougham's differs from it by a
+// few ULPs in n·h, which pow(n·h, Ns) multiplies by Ns (up to 128 here); 1024 ULPs, about 1e-4
+// of the value, is still far finer than one step of an 8-bit image.
 
 #include <algorithm>
 #include <array>
@@ -31,7 +32,7 @@ using brougham::LightUniforms;
 using student::MyBlinnPhong;
 using Varyings = brougham::SurfaceVaryings;
 
-constexpr float ulps = 256;
+constexpr float ulps = 1024;
 
 bool close(float mine, float theirs) {
     const float scale = std::max({std::fabs(mine), std::fabs(theirs), 1.0f / 1024});

@@ -15,8 +15,9 @@
 //     textbook form is interpolate_perspective below.
 // The weights are exact: each is an edge function at the shading point (an integer in
 // sub-pixel units) over their sum. The vertices' w and values are read back from the set-up
-// planes at the snapped vertices, in double. Depth, the depth test and Fragment::gradient
-// stay the planes' (the mip level a texture sample uses does not depend on the hook).
+// planes at the snapped vertices, in double. Depth and the depth test stay the planes';
+// Fragment::gradient combines the planes with the hook's value, so a texture's mip level is
+// right when the hook is.
 
 #include <array>
 #include <cstdint>
