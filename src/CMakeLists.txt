@@ -51,11 +51,16 @@ set_target_properties(brougham_oiio PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${oiio_plugin_dir}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 add_dependencies(brougham_core brougham_oiio)
-# Where the loader looks (src/image/oiio_plugin_loader.cpp): beside an installed executable, in this
-# build tree, in the configured install prefix.
+# Where the loader looks (src/image/oiio_plugin.hpp has the order): beside an installed
+# executable and in the configured install prefix, compile definitions here; and through the
+# program's run path, which names this build tree's plugin folder for the programs built here
+# (brougham, the tests) and the installed package's for programs built against it
+# (cmake/broughamConfig.cmake.in). The installed library carries no build-tree path, so a
+# program built against the package never loads a build tree's plugin.
+target_link_options(brougham_core INTERFACE $<BUILD_INTERFACE:LINKER:-rpath,${oiio_plugin_dir}>)
 brougham_expect_source(image/oiio_plugin_loader.cpp)
 set_source_files_properties(image/oiio_plugin_loader.cpp PROPERTIES COMPILE_DEFINITIONS
-  "BROUGHAM_OIIO_PLUGIN_LIBDIR=\"${CMAKE_INSTALL_LIBDIR}/brougham\";BROUGHAM_OIIO_PLUGIN_BUILD_DIR=\"${oiio_plugin_dir}\";BROUGHAM_OIIO_PLUGIN_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/brougham\"")
+  "BROUGHAM_OIIO_PLUGIN_LIBDIR=\"${CMAKE_INSTALL_LIBDIR}/brougham\";BROUGHAM_OIIO_PLUGIN_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/brougham\"")
 # BROUGHAM_VENDORED_PARSERS (the asan and fuzz presets, docs/robustness.md): compile
 # tinyobjloader and toml++ from their headers into brougham_core instead of linking Debian's
 # uninstrumented shared libraries, so sanitizers and fuzzer coverage reach inside them.

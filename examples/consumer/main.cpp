@@ -3,7 +3,8 @@
 //     places a camera and projects the object's corner;
 //  2. a whole render: parse_scene_file → load_scene_assets → render_scene → resolve_framebuffer
 //     → write_image, of a scene given on the command line or, without one, of a small scene
-//     (a unit cube under a light) it writes into a scratch folder itself.
+//     (a unit cube under a light) it writes into a scratch folder itself; then it reads the
+//     picture back through the OpenImageIO plugin and prints where that was loaded from.
 // Prints what it did and exits 0 when the numbers and the picture are what they should be
 // (non-zero otherwise), so CI can run it:  brougham_consumer [SCENE.toml [OUT.png]]
 #include <cmath>
@@ -86,6 +87,9 @@ bool render(const std::filesystem::path& scene_file, const std::filesystem::path
                 scene_file.string().c_str(), output.string().c_str(), image.width, image.height,
                 std::size_t(stats.triangles_in), image.coverage[centre], image.depth[centre]);
     const brougham::FloatImage written = brougham::read_image(output);
+    // Reading goes through the OpenImageIO plugin: the installed package's, found through the
+    // run path the package gives this program (src/image/oiio_plugin.hpp).
+    std::printf("OpenImageIO plugin: %s\n", brougham::image_plugin_path().string().c_str());
     return written.width == image.width && image.coverage[centre] == 1.0f &&
            std::isfinite(image.depth[centre]);
 }

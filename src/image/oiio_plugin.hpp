@@ -7,14 +7,22 @@
 // more than a whole small render (bench/RESULTS.md, "Figures moved out of the code"). A PNG
 // render without textures never needs OpenImageIO, so it does not pay for it.
 //
-// Where the module is looked for, in this order (oiio_plugin_loader.cpp; the three paths are
+// Where the module is looked for, in this order (oiio_plugin_loader.cpp; the install paths are
 // compile definitions set in src/CMakeLists.txt):
-//   1. <exe dir>/../<libdir>/brougham — beside an installed executable, wherever the install
-//      prefix has been moved since;
-//   2. the build tree's lib/brougham, where the module is built;
-//   3. the configured install prefix's <libdir>/brougham.
+//   1. $BROUGHAM_PLUGIN_DIR when it is set and not empty — there and nowhere else, so it
+//      overrides every place below;
+//   2. <exe dir>/../<libdir>/brougham — beside an installed executable (brougham itself),
+//      wherever the install prefix has been moved since;
+//   3. the program's run path (dlopen of the bare name, so LD_LIBRARY_PATH too): a program built
+//      in brougham's build tree (brougham, the tests) has the build tree's lib/brougham there
+//      (src/CMakeLists.txt), and a program built against an installed brougham package has
+//      that package's <libdir>/brougham (cmake/broughamConfig.cmake.in), so it loads the plugin
+//      of the brougham it was built against wherever that is installed — never a build tree's,
+//      whose path the installed library does not hold;
+//   4. the configured install prefix's <libdir>/brougham.
 // The first one that exists and loads is used; when none does, the first call throws Error
-// naming the module and, for each path, why it was not used. Both sides are built from this
+// naming the module and, for each place, why it was not used. image_plugin_path()
+// (image_io.hpp) says which one a process loaded. Both sides are built from this
 // tree by the same compiler, so the table below may pass C++ types and exceptions
 // (brougham::Error) across.
 
@@ -64,6 +72,8 @@ struct Functions {
 // In brougham_core: the module's functions, loading it on the first call (later calls reuse
 // it; safe from any thread). Throws Error naming the module and the loader's reason.
 const Functions& functions();
+// The file the module was loaded from (loading it as functions() does).
+const std::filesystem::path& loaded_path();
 
 // In the module (src/oiio_plugin/oiio_texture_pixels.cpp, oiio_image_algorithms.cpp).
 TexturePixels read_texture_pixels(const std::filesystem::path& path);

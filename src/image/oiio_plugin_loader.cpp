@@ -3,6 +3,7 @@
 
 #include <dlfcn.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <system_error>
@@ -17,50 +18,86 @@ namespace oiio_plugin {
 
 namespace {
 
-// Where the module may be, in order: beside an installed executable (<prefix>/bin/.. /lib/
-// brougham, wherever the prefix was moved), this build tree, the configured install prefix.
-std::vector<std::filesystem::path> candidates() {
-    std::vector<std::filesystem::path> paths;
+struct Module {
+    const Functions* table;
+    std::filesystem::path path;
+};
+
+// A place to look: a file, or the bare name for the dynamic loader's own search (the
+// program's run path, LD_LIBRARY_PATH, the system's folders), with how messages name it.
+struct Candidate {
+    std::filesystem::path file;
+    std::string described;
+};
+
+// Where the module may be, in the order oiio_plugin.hpp gives.
+std::vector<Candidate> candidates() {
+    std::vector<Candidate> places;
+    const auto at = [&](const std::filesystem::path& folder, std::string why) {
+        places.push_back(
+            {folder / module_name, (folder / module_name).string() + " (" + why + ")"});
+    };
+    if (const char* dir = std::getenv("BROUGHAM_PLUGIN_DIR"); dir && *dir) {
+        at(dir, "BROUGHAM_PLUGIN_DIR");
+        return places;
+    }
     std::error_code ec;
     const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (!ec) paths.push_back(exe.parent_path().parent_path() / BROUGHAM_OIIO_PLUGIN_LIBDIR);
-    paths.emplace_back(BROUGHAM_OIIO_PLUGIN_BUILD_DIR);
-    paths.emplace_back(BROUGHAM_OIIO_PLUGIN_INSTALL_DIR);
-    for (std::filesystem::path& p : paths) p /= module_name;
-    return paths;
+    if (!ec)
+        at(exe.parent_path().parent_path() / BROUGHAM_OIIO_PLUGIN_LIBDIR, "beside the executable");
+    places.push_back({module_name, std::string(module_name) + " (the program's run path)"});
+    at(BROUGHAM_OIIO_PLUGIN_INSTALL_DIR, "the configured install prefix");
+    return places;
+}
+
+// The file a loaded module came from: its entry point's object, as the dynamic loader knows it.
+std::filesystem::path file_of(void* entry, const std::filesystem::path& fallback) {
+    Dl_info info{};
+    if (dladdr(entry, &info) && info.dli_fname && *info.dli_fname) return info.dli_fname;
+    return fallback;
 }
 
 // Loaded once per process and never unloaded: the table points into the module.
-const Functions& load() {
+Module load() {
     std::string tried;
-    for (const std::filesystem::path& path : candidates()) {
+    for (const Candidate& place : candidates()) {
         std::error_code ec;
-        if (!std::filesystem::exists(path, ec)) {
-            tried += "\n  " + path.string() + ": not there";
+        const bool bare = !place.file.has_parent_path();
+        if (!bare && !std::filesystem::exists(place.file, ec)) {
+            tried += "\n  " + place.described + ": not there";
             continue;
         }
-        void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+        void* module = dlopen(place.file.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (!module) {
-            tried += "\n  " + path.string() + ": " + dlerror();
+            tried += "\n  " + place.described + ": " + dlerror();
             continue;
         }
         using Entry = const Functions* (*)();
-        const auto entry = reinterpret_cast<Entry>(dlsym(module, entry_point));
-        if (!entry) throw Error(path.string() + ": no " + entry_point + " in this module");
-        return *entry();
+        void* symbol = dlsym(module, entry_point);
+        if (!symbol) throw Error(place.described + ": no " + entry_point + " in this module");
+        const auto entry = reinterpret_cast<Entry>(symbol);
+        return {entry(), file_of(symbol, place.file)};
     }
     throw Error(
         std::string("cannot load ") + module_name +
         ", brougham's OpenImageIO plugin (EXR, other image formats, textures, compare):" + tried);
 }
 
-} // namespace
-
 // A function static: the first call is thread-safe, and a program that never reads or
 // writes through OpenImageIO never loads it.
+const Module& module() {
+    static const Module loaded = load();
+    return loaded;
+}
+
+} // namespace
+
 const Functions& functions() {
-    static const Functions& table = load();
-    return table;
+    return *module().table;
+}
+
+const std::filesystem::path& loaded_path() {
+    return module().path;
 }
 
 } // namespace oiio_plugin
@@ -84,6 +121,10 @@ void write_oiio_float_image(const FloatImage& image, const std::filesystem::path
 
 FloatImage read_image(const std::filesystem::path& path) {
     return oiio_plugin::functions().read_image(path);
+}
+
+std::filesystem::path image_plugin_path() {
+    return oiio_plugin::loaded_path();
 }
 
 } // namespace brougham

@@ -14,6 +14,7 @@ function(step what)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${what} failed (${rc})")
   endif()
+  set(step_output "${out}" PARENT_SCOPE)
 endfunction()
 
 # Start clean, so nothing from an earlier run (or the source tree) can satisfy the consumer.
@@ -26,3 +27,15 @@ step("configure consumer" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${WORK_D
      -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON)
 step("build consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 step("run consumer" ${WORK_DIR}/build/brougham_consumer)
+# The plugin is the installed package's, found through the consumer's run path: not the build
+# tree's, which this build's library also knows (src/image/oiio_plugin.hpp).
+string(REGEX MATCH "OpenImageIO plugin: [^\n]*" plugin_line "${step_output}")
+file(REAL_PATH ${prefix} real_prefix)
+string(REPLACE "OpenImageIO plugin: " "" plugin "${plugin_line}")
+if(plugin STREQUAL "")
+  message(FATAL_ERROR "the consumer did not say where its OpenImageIO plugin came from")
+endif()
+file(REAL_PATH ${plugin} real_plugin)
+if(NOT real_plugin MATCHES "^${real_prefix}/")
+  message(FATAL_ERROR "the consumer loaded ${plugin}, not the plugin installed in ${prefix}")
+endif()

@@ -82,6 +82,13 @@ struct FloatImage {
     int find_channel(const std::string& name) const;
 };
 
+// The file of the OpenImageIO plugin this process uses (EXR, other formats, textures, compare),
+// loading it when it is not yet. Where it is looked for: src/image/oiio_plugin.hpp —
+// $BROUGHAM_PLUGIN_DIR alone when set, then beside an installed brougham executable, then the
+// run path an installed brougham package gives the programs built against it. Throws Error
+// naming every place tried when none has it.
+std::filesystem::path image_plugin_path();
+
 // Reads the first subimage of any file OpenImageIO can read. Throws Error("<path>: <reason>")
 // when it cannot (missing, unreadable, corrupt, unknown format).
 FloatImage read_image(const std::filesystem::path& path);
