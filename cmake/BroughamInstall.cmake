@@ -1,9 +1,11 @@
-# `cmake --install` puts headers, brougham_core, the executable and a CMake package in place:
-# find_package(brougham) then gives brougham::brougham_core.
+# `cmake --install` puts headers, brougham_core, brougham_cli, the executable, the OpenImageIO
+# plugin and a CMake package in place: find_package(brougham) then gives brougham::brougham_core
+# and brougham::brougham_cli (the command line, include/brougham/cli/run.hpp).
 include(CMakePackageConfigHelpers)
 
 install(DIRECTORY include/brougham TYPE INCLUDE)
-install(TARGETS brougham_core EXPORT broughamTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS brougham_core brougham_cli EXPORT broughamTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS brougham RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS brougham_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/brougham)
 install(EXPORT broughamTargets NAMESPACE brougham::

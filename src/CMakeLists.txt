@@ -84,10 +84,19 @@ endif()
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/brougham/core/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/brougham/core)
 
-# The thin executable: argument parsing and messages only.
+# The command line as a library (include/brougham/cli/run.hpp): argument parsing and messages
+# only. CLI11 and nlohmann-json are header-only and private, so a program linking brougham_cli
+# needs neither installed.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(brougham ${cli_sources})
-target_link_libraries(brougham PRIVATE brougham_core brougham_warnings CLI11::CLI11
-                                       nlohmann_json::nlohmann_json)
-target_include_directories(brougham PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(brougham_cli STATIC ${cli_sources})
+add_library(brougham::brougham_cli ALIAS brougham_cli)
+target_link_libraries(brougham_cli
+  PUBLIC brougham_core
+  PRIVATE $<BUILD_INTERFACE:brougham_warnings> $<BUILD_INTERFACE:CLI11::CLI11>
+          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+target_include_directories(brougham_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The executable: the command line with the built-in shaders.
+add_executable(brougham main.cpp)
+target_link_libraries(brougham PRIVATE brougham_cli brougham_warnings)
 set_target_properties(brougham PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

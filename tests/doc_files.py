@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Files a page shows whole are the files in the repository.
 
-A fenced block whose info string names a file, ```cpp file=docs/examples/toon/main.cpp, must
+A fenced block whose info string names a file, ```cpp file=examples/custom_shader/main.cpp, must
 hold exactly that file's text, so a page that says "the whole file" cannot drift from the file
 CI builds. Checks every docs/*.md and exercises/**/README.md; fails with page:line per block.
 

@@ -11,14 +11,14 @@ add_test(NAME install_consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
 set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 900)
 
-# docs/write-your-own-shader.md followed as written: its files in an empty folder, built
-# against the installed package, drawing the picture the page shows.
-add_test(NAME install_doc_example
+# examples/custom_shader built against the installed package alone, its own `check` passing on
+# its scene and golden (docs/write-your-own-shader.md shows its files).
+add_test(NAME install_custom_shader
          COMMAND ${CMAKE_COMMAND}
                  -D BUILD_DIR=${PROJECT_BINARY_DIR}
                  -D SOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -D WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_doc_example
+                 -D WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_custom_shader
                  -D GENERATOR=${CMAKE_GENERATOR}
                  -D CXX_COMPILER=${CMAKE_CXX_COMPILER}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_doc_example.cmake)
-set_tests_properties(install_doc_example PROPERTIES LABELS install TIMEOUT 900)
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_custom_shader.cmake)
+set_tests_properties(install_custom_shader PROPERTIES LABELS install TIMEOUT 900)

@@ -16,7 +16,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "../docs/examples/toon/toon_shader.hpp"
+#include "../examples/custom_shader/toon_shader.hpp"
 #include "brougham/assets/mesh_cache.hpp"
 #include "brougham/math/transform.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"
@@ -41,7 +41,7 @@ std::string sphere_scene(const std::string& material) {
 
 ShaderRegistry with_toon() {
     ShaderRegistry shaders;
-    shaders.add<toon::ToonShader>("toon", toon::ToonShader::schema());
+    shaders.add<ToonShader>("toon", ToonShader::schema());
     return shaders;
 }
 
@@ -86,7 +86,7 @@ Framebuffer toon_by_hand(const Loaded& loaded, int bands, float rim) {
     const ObjectAssets& assets = loaded.assets.objects[0];
     Framebuffer fb = make_framebuffer(loaded.scene);
     fb.clear(glm::vec4(loaded.scene.image.background, 1.0f));
-    toon::ToonShader shader;
+    ToonShader shader;
     shader.world_from_object = world_from_object_of(object, assets);
     shader.clip_from_object =
         loaded.scene.camera.clip_from_world(float(fb.width()) / float(fb.height())) *
@@ -154,9 +154,9 @@ TEST(ShaderRegistry, SetOverridesAParameterAndTheShaderName) {
 TEST(ShaderRegistry, AFactoryIsCalledOncePerMaterialRangeDrawNeverPerFragment) {
     auto calls = std::make_shared<int>(0);
     ShaderRegistry shaders;
-    shaders.add("counted", toon::ToonShader::schema(), [calls](const ShaderInputs& in) {
+    shaders.add("counted", ToonShader::schema(), [calls](const ShaderInputs& in) {
         ++*calls;
-        return toon::ToonShader::from(in);
+        return ToonShader::from(in);
     });
     // Two objects, one material range each.
     const auto loaded =
@@ -201,13 +201,13 @@ TEST(ShaderRegistry, AShadingTheRendererDoesNotHoldIsAnErrorNamingTheObject) {
 
 TEST(ShaderRegistry, RefusesATakenNameAndAnInvalidSchema) {
     ShaderRegistry shaders = with_toon();
-    EXPECT_THROW(shaders.add<toon::ToonShader>("toon", {}), std::invalid_argument);
-    EXPECT_THROW(shaders.add<toon::ToonShader>("lambert", {}), std::invalid_argument);
+    EXPECT_THROW(shaders.add<ToonShader>("toon", {}), std::invalid_argument);
+    EXPECT_THROW(shaders.add<ToonShader>("lambert", {}), std::invalid_argument);
     EXPECT_THROW(shaders.alias("lambert", "toon"), std::invalid_argument);
     EXPECT_THROW(shaders.alias("cel", "no-such-shader"), std::invalid_argument);
     const auto refused = [&](ShaderParameter p) {
         try {
-            ShaderRegistry(shaders).add<toon::ToonShader>("x", {{std::move(p)}});
+            ShaderRegistry(shaders).add<ToonShader>("x", {{std::move(p)}});
         } catch (const std::invalid_argument& e) {
             return std::string(e.what());
         }
@@ -227,13 +227,13 @@ TEST(ShaderRegistry, RefusesATakenNameAndAnInvalidSchema) {
     EXPECT_EQ(shaders.catalog().schema("x"), nullptr);
     // Copies are values: adding to one leaves the other alone.
     ShaderRegistry copy = shaders;
-    copy.add<toon::ToonShader>("cel", toon::ToonShader::schema());
+    copy.add<ToonShader>("cel", ToonShader::schema());
     EXPECT_NE(copy.find("cel"), nullptr);
     EXPECT_EQ(shaders.find("cel"), nullptr);
 }
 
 TEST(ShaderRegistry, ParametersReadTheMaterialsValueElseTheDefaultAndRefuseAnUnknownOne) {
-    const ShaderSchema schema = toon::ToonShader::schema();
+    const ShaderSchema schema = ToonShader::schema();
     const ParameterValues given{{"bands", 7}};
     const ShaderParameters p("toon", schema, given);
     EXPECT_EQ(p.integer("bands"), 7);
@@ -293,12 +293,12 @@ TEST(ShaderRegistry, TheParserChecksTheMaterialsShaderAndParameters) {
 
 TEST(ShaderRegistry, EveryParameterTypeReadsFromTheScene) {
     ShaderRegistry shaders;
-    shaders.add<toon::ToonShader>(
+    shaders.add<ToonShader>(
         "all",
         {{ShaderParameter::number("n", 0.5f), ShaderParameter::integer("i", 2),
           ShaderParameter::boolean("b", false), ShaderParameter::color("c", glm::vec3(0.1f))}},
         [](const ShaderInputs& in) {
-            toon::ToonShader s;
+            ToonShader s;
             s.rim = in.parameters.number("n");
             return s;
         });

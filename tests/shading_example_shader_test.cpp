@@ -1,5 +1,5 @@
-// The "write your own shader" example (docs/examples/toon/toon_shader.hpp) builds against the public
-// headers, draws on both rasterizers bit for bit, and gives the bands it promises. Also: the
+// The "write your own shader" example (examples/custom_shader/toon_shader.hpp) builds against the
+// public headers, draws on both rasterizers bit for bit, and gives the bands it promises. Also: the
 // built-in textured Blinn-Phong with point lights is bit-identical on both rasterizers, and a
 // mesh drawn as triangle sub-ranges equals the mesh drawn whole.
 
@@ -11,7 +11,7 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "../docs/examples/toon/toon_shader.hpp"
+#include "../examples/custom_shader/toon_shader.hpp"
 #include "brougham/assets/mesh_loader.hpp"
 #include "brougham/assets/texture.hpp"
 #include "brougham/core/diagnostics.hpp"
@@ -40,14 +40,14 @@ template <class F>
 concept ExposesRasterizerFields = (requires(const F& f) { f.varying_planes_; }) ||
                                   (requires(const F& f) { f.inv_w_plane_; }) ||
                                   (requires(const F& f) { f.inv_w_; });
-static_assert(!ExposesRasterizerFields<raster::Fragment<toon::ToonShader::Varyings>>);
+static_assert(!ExposesRasterizerFields<raster::Fragment<ToonShader::Varyings>>);
 
 const glm::mat4 view = glm::lookAt(glm::vec3(0.6f, 0.8f, 3.0f), glm::vec3(0), glm::vec3(0, 1, 0));
 const glm::mat4 projection = glm::perspective(glm::radians(40.0f), 1.5f, 0.1f, 20.0f);
 
 TEST(ShadingExampleShader, ToonShaderDrawsTheSameBitsOnBothRasterizersInFlatBands) {
     const Mesh sphere = shading_test::unit_sphere(96, 48);
-    toon::ToonShader shader;
+    ToonShader shader;
     shader.clip_from_object = projection * view;
     shader.camera_position = {0.6f, 0.8f, 3.0f};
     shader.to_light = glm::normalize(glm::vec3(0.5f, 1.0f, 0.8f));

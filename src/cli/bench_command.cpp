@@ -12,6 +12,7 @@
 #include "brougham/frames/frame_benchmark.hpp"
 #include "brougham/raster/framebuffer.hpp"
 #include "brougham/render/scene_renderer.hpp"
+#include "brougham/render/shader_registry.hpp"
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_assets.hpp"
 #include "brougham/scene/scene_parser.hpp"
@@ -47,9 +48,10 @@ std::size_t mesh_bytes(const SceneAssets& assets) {
     return bytes;
 }
 
-int run_bench(const BenchOptions& options) {
+int run_bench(const BenchOptions& options, const ShaderRegistry& shaders) {
     Diagnostics diagnostics;
-    Scene scene = parse_scene_file(options.scene, diagnostics, options.overrides);
+    Scene scene =
+        parse_scene_file(options.scene, diagnostics, options.overrides, shaders.catalog());
     if (options.width) scene.image.width = options.width;
     if (options.height) scene.image.height = options.height;
     MeshCache cache;
@@ -59,8 +61,9 @@ int run_bench(const BenchOptions& options) {
     RenderSettings settings;
     settings.rasterizer = options.rasterizer;
     settings.threads = options.threads;
+    SceneRenderer renderer(settings, shaders);
     const FrameBenchmarkResult result =
-        run_frame_benchmark(scene, assets, settings, options.repeat);
+        run_frame_benchmark(scene, assets, renderer, options.repeat);
     const int threads = options.rasterizer == RasterizerKind::reference
                             ? 1
                             : rasterizer_thread_count(options.threads);
@@ -97,7 +100,7 @@ int run_bench(const BenchOptions& options) {
 
 } // namespace
 
-Subcommand add_bench_command(CLI::App& app) {
+Subcommand add_bench_command(CLI::App& app, const ShaderRegistry& shaders) {
     auto options = std::make_shared<BenchOptions>();
     CLI::App* sub = app.add_subcommand(
         "bench", "Time steady-state frames (clear + draw + resolve); one JSON line on stdout");
@@ -108,7 +111,7 @@ Subcommand add_bench_command(CLI::App& app) {
     add_size_options(sub, options->width, options->height);
     add_rasterizer_option(sub, options->rasterizer);
     add_set_option(sub, options->overrides);
-    return {sub, [options] { return run_bench(*options); }};
+    return {sub, [options, &shaders] { return run_bench(*options, shaders); }};
 }
 
 } // namespace brougham::cli

@@ -107,7 +107,7 @@ std::string summary(const GoldenCheckRun& run) {
     return text;
 }
 
-int run_check(const CheckOptions& o) {
+int run_check(const CheckOptions& o, const ShaderRegistry& shaders) {
     if (o.update) {
         const char* ci = std::getenv("CI");
         if (ci && *ci) {
@@ -150,6 +150,7 @@ int run_check(const CheckOptions& o) {
     options.report_dir = o.report_dir;
     options.threads = o.threads;
     options.update = o.update;
+    options.shaders = &shaders;
     options.ledger = &ledger;
     options.memory_limit = o.memory_limit;
     options.stop = &stop_flag();
@@ -193,7 +194,7 @@ int run_check(const CheckOptions& o) {
 
 } // namespace
 
-Subcommand add_check_command(CLI::App& app) {
+Subcommand add_check_command(CLI::App& app, const ShaderRegistry& shaders) {
     auto options = std::make_shared<CheckOptions>();
     CLI::App* sub = app.add_subcommand(
         "check", "Render scenes and compare them with golden images; the exit code is the worst "
@@ -211,7 +212,7 @@ Subcommand add_check_command(CLI::App& app) {
     add_threads_option(sub, options->threads);
     add_memory_limit_option(sub, options->memory_limit);
     sub->footer(footer);
-    return {sub, [options] { return run_check(*options); }};
+    return {sub, [options, &shaders] { return run_check(*options, shaders); }};
 }
 
 } // namespace brougham::cli

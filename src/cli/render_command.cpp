@@ -22,6 +22,7 @@
 #include "brougham/image/image_io.hpp"
 #include "brougham/render/memory_budget.hpp"
 #include "brougham/render/scene_renderer.hpp"
+#include "brougham/render/shader_registry.hpp"
 #include "brougham/scene/animation.hpp"
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_assets.hpp"
@@ -226,11 +227,11 @@ struct FramesWritten {
 void render_frames(const RenderOptions& options, const FramePlan& plan, const Scene& scene,
                    const SceneAssets& assets, raster::DrawStats& stats,
                    std::map<std::string, double>& ms, Diagnostics& diagnostics,
-                   FramesWritten& result) {
+                   FramesWritten& result, const ShaderRegistry& shaders) {
     RenderSettings settings;
     settings.rasterizer = options.rasterizer;
     settings.threads = options.threads;
-    SceneRenderer renderer(settings); // its threads and working memory serve every frame
+    SceneRenderer renderer(settings, shaders); // its threads and working memory serve every frame
     Framebuffer fb = make_framebuffer(scene);
     Image image; // reused by every frame
     ms["draw"] = ms["resolve"] = ms["write"] = 0;
@@ -261,7 +262,7 @@ void render_frames(const RenderOptions& options, const FramePlan& plan, const Sc
     }
 }
 
-int run_render(const RenderOptions& options) {
+int run_render(const RenderOptions& options, const ShaderRegistry& shaders) {
     const Stopwatch start;
     std::map<std::string, double> ms;
     Diagnostics diagnostics(options.strict);
@@ -270,7 +271,8 @@ int run_render(const RenderOptions& options) {
     diagnostics.set_guards(&ledger, &budget);
     const StopSignals signals;
 
-    Scene scene = parse_scene_file(options.scene, diagnostics, options.overrides);
+    Scene scene =
+        parse_scene_file(options.scene, diagnostics, options.overrides, shaders.catalog());
     flush_warnings(diagnostics);
     if (options.width) scene.image.width = options.width;
     if (options.height) scene.image.height = options.height;
@@ -290,7 +292,7 @@ int run_render(const RenderOptions& options) {
         ms["parse_load"] = start.elapsed_ms();
 
         raster::DrawStats stats;
-        render_frames(options, plan, scene, assets, stats, ms, diagnostics, result);
+        render_frames(options, plan, scene, assets, stats, ms, diagnostics, result, shaders);
         flush_warnings(diagnostics);
         ms["total"] = start.elapsed_ms();
         if (options.stats) {
@@ -310,7 +312,7 @@ int run_render(const RenderOptions& options) {
 
 } // namespace
 
-Subcommand add_render_command(CLI::App& app) {
+Subcommand add_render_command(CLI::App& app, const ShaderRegistry& shaders) {
     auto options = std::make_shared<RenderOptions>();
     CLI::App* sub =
         app.add_subcommand("render", "Render a scene to PNG, EXR or another image format");
@@ -345,7 +347,7 @@ Subcommand add_render_command(CLI::App& app) {
     add_memory_limit_option(sub, options->memory_limit);
     sub->add_flag("--strict", options->strict, "Treat warnings as errors");
     sub->add_flag("--stats", options->stats, "Print one JSON line of counts and timings");
-    return {sub, [options] { return run_render(*options); }};
+    return {sub, [options, &shaders] { return run_render(*options, shaders); }};
 }
 
 } // namespace brougham::cli

@@ -1,5 +1,5 @@
-// The brougham command line: parses arguments, runs one subcommand, maps errors to exit codes.
-// Everything else lives in brougham_core.
+// brougham::cli::run (brougham/cli/run.hpp): parses arguments, runs one subcommand, maps errors
+// to exit codes. Everything else lives in brougham_core.
 
 #include <CLI/CLI.hpp>
 
@@ -8,6 +8,7 @@
 #include <new>
 #include <vector>
 
+#include "brougham/cli/run.hpp"
 #include "brougham/core/diagnostics.hpp"
 #include "brougham/core/version.hpp"
 #include "cli/command.hpp"
@@ -22,14 +23,11 @@ void print_error(const std::string& message) {
     std::cerr << "brougham: error: " << message << '\n';
 }
 
-} // namespace brougham::cli
-
-int main(int argc, char** argv) {
-    using namespace brougham::cli;
+int run(int argc, char** argv, const ShaderRegistry& shaders) {
     CLI::App app{"brougham: a CPU software rasterizer"};
     app.set_version_flag("--version", std::string("brougham ") + brougham::version);
     app.require_subcommand(0, 1);
-    const std::vector<Subcommand> subcommands = add_all_commands(app);
+    const std::vector<Subcommand> subcommands = add_all_commands(app, shaders);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -57,3 +55,5 @@ int main(int argc, char** argv) {
     std::cout << app.help();
     return 0;
 }
+
+} // namespace brougham::cli
