@@ -2,9 +2,10 @@
 # Renders every picture docs/ shows into docs/images/, with the project's own binary, so the
 # docs never carry pasted pictures:
 #     docs/render_docs_images.sh [path/to/brougham]      (default: build/brougham)
-# The brougham given must sit in its build folder: the shader page's program is built against
-# that build, installed into a scratch prefix.
-# Needs oiiotool (openimageio-tools) for the close-ups and contact sheets. Pictures are small
+# The brougham given must sit in its build folder: examples/custom_shader is built against that
+# build, installed into a scratch prefix.
+# Needs oiiotool (openimageio-tools) for the close-ups and contact sheets, and the DejaVu
+# fonts (fonts-dejavu-core) for the contact sheet's labels. Pictures are small
 # (320 px wide) to keep the repository light; rerun after a change that alters them.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
@@ -18,9 +19,28 @@ mkdir -p "$out"
 small="--width 320 --height 180"
 
 # docs/views.md: every --view of the showcase.
-for view in shaded depth normals uv barycentric overdraw overdraw-heat wireframe tiles; do
+for view in shaded depth normals uv overdraw overdraw-heat wireframe tiles; do
     "$brougham" render "$scenes/showcase.toml" $small --view "$view" -o "$out/view_$view.png"
 done
+# The barycentric view on large triangles (a cube and a floor), where each triangle's red,
+# green and blue corners are seen: on the showcase's small triangles they blur into noise.
+cat > "$tmp/barycentric.toml" <<TOML
+[image]
+width = 320
+height = 180
+[camera]
+position = [3.0, 2.2, 4.2]
+look_at = [0.0, 0.0, 0.0]
+fov_y = 40
+[[object]]
+mesh = "$scenes/meshes/cube.obj"
+orientation = { axis = [0, 1, 0], angle = 25 }
+[[object]]
+mesh = "$scenes/meshes/checker_floor.obj"
+position = [0.0, -0.5, 0.0]
+scale = 2.0
+TOML
+"$brougham" render "$tmp/barycentric.toml" --view barycentric -o "$out/view_barycentric.png"
 
 # docs/pipeline.md
 # (The vertex, depth and shading stages use the view_* pictures above.)
@@ -51,25 +71,34 @@ for size in 1024 256; do
         -o "$out/shadows_pcf_$size.png"
 done
 
-# docs/animation.md: the gimbal-lock sequence as a contact sheet (every 8th frame, both cows).
-"$brougham" render "$scenes/gimbal_lock.toml" --frames 0:48 -o "$tmp/gimbal_%04d.png"
+# docs/animation.md: the gimbal-lock sequence as a contact sheet, every 8th frame at the scene's
+# full 480 × 240 so the roll shows, each labelled with its frame, the two methods, and on frame
+# 24 the lock itself.
+font=/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf # fonts-dejavu-core
 set --
-for f in 0000 0008 0016 0024 0032 0040 0048; do
-    oiiotool "$tmp/gimbal_$f.png" --resize 240x120 -o "$tmp/sheet_$f.png"
+for f in 0 8 16 24 32 40 48; do
+    "$brougham" render "$scenes/gimbal_lock.toml" --frames $f:$f -o "$tmp/gimbal_$f.png"
+    note=" "
+    [ $f = 24 ] && note="y = 90: x and z turn about one axis (gimbal lock)"
+    oiiotool "$tmp/gimbal_$f.png" \
+        --text:font=$font:x=8:y=20:size=16:color=1,1,1 "frame $f" \
+        --text:font=$font:x=8:y=232:size=14:color=1,0.8,0.4 "Euler XYZ, each angle interpolated" \
+        --text:font=$font:x=330:y=232:size=14:color=0.6,0.85,1 "quaternion slerp" \
+        --text:font=$font:x=90:y=20:size=14:color=1,0.5,0.5 "$note" \
+        -o "$tmp/sheet_$f.png"
     set -- "$@" "$tmp/sheet_$f.png"
 done
-oiiotool "$@" --mosaic:pad=2 1x7 -o "$out/gimbal_contact_sheet.png"
+oiiotool "$@" --mosaic:pad=4 1x7 -o "$out/gimbal_contact_sheet.png"
 
-# docs/write-your-own-shader.md: the page's program, followed as the page says (and as
-# tests/install/run_doc_example.cmake does): brougham installed into a prefix, the page's files
-# and a mesh in an empty folder, built against the package, run on the page's scene.
+# docs/write-your-own-shader.md: the picture of examples/custom_shader, drawn by the example's own
+# program, built as the page says (and as tests/install/run_custom_shader.cmake does): against
+# brougham installed into a prefix. It is the example's golden image, byte for byte.
 build=$(dirname "$brougham")
 cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
-mkdir "$tmp/my_toon"
-cp "$here"/examples/toon/* "$scenes/meshes/torus.obj" "$tmp/my_toon/"
-cmake -S "$tmp/my_toon" -B "$tmp/my_toon/build" -DCMAKE_BUILD_TYPE=Release \
+cmake -S "$root/examples/custom_shader" -B "$tmp/custom_shader" -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON >/dev/null
-cmake --build "$tmp/my_toon/build" >/dev/null
-"$tmp/my_toon/build/my_toon" "$tmp/my_toon/toon.toml" "$out/toon.png"
+cmake --build "$tmp/custom_shader" >/dev/null
+"$tmp/custom_shader/my_brougham" render "$root/examples/custom_shader/scenes/toon_torus.toml" \
+    -o "$out/toon.png"
 
 echo "wrote $(ls "$out" | wc -l) images to $out"
