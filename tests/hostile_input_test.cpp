@@ -69,7 +69,9 @@ ProcessResult expect_case(const TempDir& dir, const std::string& arguments,
     const auto before = snapshot(dir.path);
     const ProcessResult run = run_brougham(dir, arguments);
     EXPECT_EQ(run.exit_code, expected.exit_code) << arguments << "\n" << run.err;
-    if (expected.err) EXPECT_EQ(run.err, *expected.err) << arguments;
+    if (expected.err) {
+        EXPECT_EQ(run.err, *expected.err) << arguments;
+    }
     const auto after = snapshot(dir.path);
     for (const auto& [name, bytes] : before) {
         const auto found = after.find(name);

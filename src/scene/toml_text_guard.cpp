@@ -6,30 +6,14 @@ namespace brougham {
 
 namespace {
 
-// Scans TOML text just far enough to know what is inside a string or a comment: basic
-// ("..."), literal ('...') and their multi-line forms, backslash escapes in basic strings.
-class TomlTextScanner {
-public:
-    explicit TomlTextScanner(std::string_view text)
+// A position in TOML text that knows what is inside a string or a comment: basic ("..."),
+// literal ('...') and their multi-line forms, backslash escapes in basic strings. Both scans
+// below move through the text with it, so they agree on where every string ends.
+class TomlCursor {
+protected:
+    explicit TomlCursor(std::string_view text)
         : text_(text) {}
 
-    std::optional<TextPosition> first_non_ascii_outside_strings() {
-        while (i_ < text_.size()) {
-            const char c = text_[i_];
-            if (c == '#') {
-                skip_until_newline();
-            } else if (c == '"' || c == '\'') {
-                skip_string(c);
-            } else if (static_cast<unsigned char>(c) >= 0x80) {
-                return position_;
-            } else {
-                advance();
-            }
-        }
-        return std::nullopt;
-    }
-
-private:
     bool starts_with(std::string_view s) const { return text_.substr(i_).starts_with(s); }
 
     void advance() {
@@ -72,14 +56,37 @@ private:
     TextPosition position_;
 };
 
+// Finds the first byte outside strings and comments that is not ASCII.
+class NonAsciiScanner : TomlCursor {
+public:
+    explicit NonAsciiScanner(std::string_view text)
+        : TomlCursor(text) {}
+
+    std::optional<TextPosition> first_non_ascii_outside_strings() {
+        while (i_ < text_.size()) {
+            const char c = text_[i_];
+            if (c == '#') {
+                skip_until_newline();
+            } else if (c == '"' || c == '\'') {
+                skip_string(c);
+            } else if (static_cast<unsigned char>(c) >= 0x80) {
+                return position_;
+            } else {
+                advance();
+            }
+        }
+        return std::nullopt;
+    }
+};
+
 // The nesting scan of first_excess_nesting (toml_text_guard.hpp). It follows TOML's shape only
 // as far as depth needs: line starts hold a table header or a key, keys are dotted bare or
 // quoted segments, a value may open arrays and inline tables; everything else is skipped.
 // Malformed text is left to toml++, which stops at its first error anyway.
-class NestingScanner {
+class NestingScanner : TomlCursor {
 public:
     NestingScanner(std::string_view text, int limit)
-        : text_(text)
+        : TomlCursor(text)
         , limit_(limit) {}
 
     std::optional<NestingExcess> scan() {
@@ -87,7 +94,7 @@ public:
         while (i_ < text_.size() && !excess_) {
             const char c = text_[i_];
             if (c == '#') {
-                while (i_ < text_.size() && text_[i_] != '\n') advance();
+                skip_until_newline();
             } else if (c == '\n') {
                 advance();
                 line_start = stack_.empty();
@@ -186,42 +193,7 @@ private:
                c == '_' || c == '-';
     }
 
-    bool starts_with(std::string_view s) const { return text_.substr(i_).starts_with(s); }
-
-    void advance() {
-        const unsigned char c = static_cast<unsigned char>(text_[i_++]);
-        if (c == '\n') {
-            ++position_.line;
-            position_.column = 1;
-        } else if ((c & 0xC0) != 0x80) {
-            ++position_.column;
-        }
-    }
-
-    void skip_string(char quote) {
-        const std::string_view triple = quote == '"' ? "\"\"\"" : "'''";
-        const bool escapes = quote == '"';
-        if (starts_with(triple)) {
-            for (int k = 0; k < 3; ++k) advance();
-            while (i_ < text_.size() && !starts_with(triple)) {
-                if (escapes && text_[i_] == '\\' && i_ + 1 < text_.size()) advance();
-                advance();
-            }
-            for (int k = 0; k < 5 && i_ < text_.size() && text_[i_] == quote; ++k) advance();
-            return;
-        }
-        advance();
-        while (i_ < text_.size() && text_[i_] != quote && text_[i_] != '\n') {
-            if (escapes && text_[i_] == '\\' && i_ + 1 < text_.size()) advance();
-            advance();
-        }
-        if (i_ < text_.size() && text_[i_] == quote) advance();
-    }
-
-    std::string_view text_;
     int limit_;
-    std::size_t i_ = 0;
-    TextPosition position_;
     std::vector<Open> stack_;
     int header_depth_ = 0;
     int value_depth_ = 0;
@@ -248,7 +220,7 @@ std::string ascii_shadow(std::string_view text) {
 }
 
 std::optional<TextPosition> first_non_ascii_outside_strings(std::string_view text) {
-    return TomlTextScanner(text).first_non_ascii_outside_strings();
+    return NonAsciiScanner(text).first_non_ascii_outside_strings();
 }
 
 } // namespace brougham
