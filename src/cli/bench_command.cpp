@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "brougham/assets/mesh_cache.hpp"
+#include "brougham/core/stopwatch.hpp"
 #include "brougham/frames/frame_benchmark.hpp"
 #include "brougham/raster/framebuffer.hpp"
 #include "brougham/render/scene_renderer.hpp"
@@ -16,6 +17,7 @@
 #include "brougham/scene/scene_assets.hpp"
 #include "brougham/scene/scene_parser.hpp"
 #include "cli/command.hpp"
+#include "cli/console.hpp"
 #include "cli/render_options.hpp"
 
 namespace brougham::cli {
@@ -29,6 +31,7 @@ struct BenchOptions {
     int width = 0, height = 0; // 0: the scene's
     RasterizerKind rasterizer = RasterizerKind::tiled;
     std::vector<std::string> overrides;
+    Verbosity verbosity = Verbosity::normal;
 };
 
 // Bytes the loaded meshes hold (each shared mesh once): the "mesh data" of the peak-memory
@@ -48,13 +51,16 @@ std::size_t mesh_bytes(const SceneAssets& assets) {
 }
 
 int run_bench(const BenchOptions& options) {
+    const Stopwatch start;
+    Console console(options.verbosity);
     Diagnostics diagnostics;
     Scene scene = parse_scene_file(options.scene, diagnostics, options.overrides);
     if (options.width) scene.image.width = options.width;
     if (options.height) scene.image.height = options.height;
     MeshCache cache;
     const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
-    for (const std::string& w : diagnostics.take_warnings()) print_warning(w);
+    for (const std::string& w : diagnostics.take_warnings()) console.warning(w);
+    console.detail(loaded_text(scene, assets) + " (" + ms_text(start.elapsed_ms()) + ")");
 
     RenderSettings settings;
     settings.rasterizer = options.rasterizer;
@@ -92,6 +98,14 @@ int run_bench(const BenchOptions& options) {
     // A path that is not UTF-8 is replaced in the output, never thrown.
     std::cout << j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
               << std::endl;
+    for (const auto& [name, member] : stages)
+        console.detail("median " + std::string(name) + " " +
+                       ms_text(median_ms(result.frames, member)));
+    console.line("bench: " + std::to_string(result.frames.size()) + " frames of " +
+                 options.scene.string() + " after one warm-up, median " +
+                 ms_text(median_ms(result.frames, &FrameTiming::total)) + ", " +
+                 std::to_string(threads) + " thread(s), in " +
+                 seconds_text(start.elapsed_seconds()));
     return 0;
 }
 
@@ -101,13 +115,18 @@ Subcommand add_bench_command(CLI::App& app) {
     auto options = std::make_shared<BenchOptions>();
     CLI::App* sub = app.add_subcommand(
         "bench", "Time steady-state frames (clear + draw + resolve); one JSON line on stdout");
-    sub->add_option("scene", options->scene, "Scene file (TOML)")->required();
-    sub->add_option("--repeat", options->repeat, "Timed frames after one warm-up (default 20)")
-        ->check(CLI::Range(1, 100000));
+    sub->add_option("SCENE", options->scene, "Scene file (TOML)")->required();
+    sub->add_option("--repeat", options->repeat,
+                    "Timed frames after one warm-up, 1 to 100000 (default 20)")
+        ->type_name("N")
+        ->check(integer_from(1, 100000));
     add_threads_option(sub, options->threads);
     add_size_options(sub, options->width, options->height);
     add_rasterizer_option(sub, options->rasterizer);
     add_set_option(sub, options->overrides);
+    add_verbosity_flags(sub, options->verbosity);
+    sub->footer("The JSON line goes to stdout; a summary line (-v: what was loaded and each\n"
+                "stage's median) to stderr. Exit code: 0 done, 1 bad input, 64 a usage error.");
     return {sub, [options] { return run_bench(*options); }};
 }
 

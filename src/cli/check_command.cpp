@@ -1,20 +1,21 @@
 // `brougham check SCENES... --golden DIR [--update] [--report DIR] [--threads N]`: render each
 // scene, compare with its goldens, write the HTML and JUnit report; exit code = worst verdict.
-#include <cstdlib>
+#include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include "brougham/core/atomic_file.hpp"
 #include "brougham/core/diagnostics.hpp"
+#include "brougham/core/stopwatch.hpp"
 #include "brougham/golden/check_report.hpp"
+#include "brougham/golden/ci_environment.hpp"
 #include "brougham/golden/golden_check.hpp"
 #include "cli/command.hpp"
+#include "cli/console.hpp"
 #include "cli/render_options.hpp"
+#include "cli/usage_error.hpp"
 
 namespace brougham::cli {
 
@@ -22,7 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int exit_usage = 64;
 constexpr int exit_file_error = int(Verdict::file_error);
 
 struct CheckOptions {
@@ -30,26 +30,35 @@ struct CheckOptions {
     fs::path golden_dir;
     fs::path report_dir = "check-report";
     bool update = false;
+    bool accept_warnings = false;
+    bool allow_update_in_ci = false;
+    bool recursive = false;
     int threads = 0;
+    Verbosity verbosity = Verbosity::normal;
 };
 
 constexpr const char* footer =
     R"(Exit code: the worst scene's verdict, as `brougham compare` gives it:
   0 PASS, 1 WARNING, 2 FAILURE (a missing golden too), 3 size/channel MISMATCH,
   4 FILE ERROR (a scene that cannot be rendered, an unreadable golden, a golden
-  folder that does not exist, a report folder that cannot be written),
-  64 usage error (and --update when the CI environment variable is set).
+  folder that does not exist, a report folder that cannot be written, two scenes
+  that would share a golden), 64 usage error (and --update on a CI server),
+  130 stopped by Ctrl-C.
 Goldens: DIR/<stem>.png and DIR/<stem>.exr; a scene with [test] frames = [...] is
 checked at each listed frame as `render --frames` draws it, against DIR/<stem>.<frame>.png
-(and .exr), each frame its own case in the report.
-Per-scene tolerances: [test] fail, fail_percent, hard_fail, warn in the scene file.
+(and .exr), each frame its own case in the report. [test] format = "exr" makes the EXR
+golden the one the scene must have (and the one --update writes).
+Per-scene tolerances: [test] fail, fail_percent, hard_fail, warn (and z_tolerance,
+z_relative for an EXR's Z) in the scene file.
 The report folder gets index.html (self-contained) and junit.xml; failing cases
 leave <stem>.new.png and <stem>.diff.png there for review (<stem>.<frame>.new.png ...).
---update rewrites only failing and missing goldens, one line per golden written.)";
-
-bool stderr_is_terminal() {
-    return isatty(STDERR_FILENO) == 1;
-}
+Messages go to stderr, one line per case as it finishes (a progress line on a
+terminal), then a summary line; -q prints errors only, -v adds timings.
+--update rewrites only failing and missing goldens (--accept-warnings: WARNING ones
+too), one line each with what it replaced, and creates DIR (with its .brougham-golden
+marker) when only DIR itself is missing. It is refused on a CI server (CI, or
+GITHUB_ACTIONS, GITLAB_CI, BUILDKITE, JENKINS_URL set, non-empty and not false/0)
+unless --allow-update-in-ci asks for it.)";
 
 // Creates the report folder if needed and proves it writable, before anything is rendered.
 void prepare_report_folder(const fs::path& report) {
@@ -66,19 +75,44 @@ bool same_folder(const fs::path& a, const fs::path& b) {
     return fs::equivalent(a, b, ec);
 }
 
-void print_scene_lines(const SceneCheck& s) {
-    for (const std::string& w : s.warnings) print_warning(w);
+std::string number(double v, const char* format = "%.4g") {
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, format, v);
+    return buffer;
+}
+
+// What a written golden replaced: "(new golden)" or "(replacing a FAILURE: max error 0.31 at
+// (12, 40) G, 0.53 % of pixels over 0.004)".
+std::string replaced_text(const GoldenComparison& g, const CompareThresholds& t) {
+    if (g.missing) return "(new golden)";
+    const CompareResult& r = g.replaced;
+    std::string text = std::string("(replacing a ") + verdict_name(r.verdict);
+    if (r.verdict == Verdict::file_error || r.verdict == Verdict::mismatch)
+        return text + ": " + r.reason + ")";
+    text += ": max error " + number(r.max_error) + " at (" + std::to_string(r.max_x) + ", " +
+            std::to_string(r.max_y) + ") " + r.max_channel + ", " +
+            number(r.failing_percent(), "%.3g") + " % of pixels over " + number(t.fail);
+    if (r.has_z && r.z_failing_pixels)
+        text += ", " + std::to_string(r.z_failing_pixels) + " Z beyond tolerance (max " +
+                number(r.z_max_error) + ")";
+    return text + ")";
+}
+
+void print_case_lines(const SceneCheck& s, Console& console) {
+    for (const std::string& w : s.warnings) console.warning(w);
     if (!s.error.empty()) {
-        std::cout << verdict_name(s.verdict) << "  " << s.name << ": " << s.error << '\n';
+        console.line(std::string(verdict_name(s.verdict)) + "  " + s.name + ": " + s.error);
         return;
     }
     for (const GoldenComparison& g : s.comparisons) {
         if (g.written)
-            std::cout << "wrote " << g.golden.string() << '\n';
+            console.line("wrote " + g.golden.string() + " " + replaced_text(g, s.thresholds));
         else
-            std::cout << verdict_name(g.result.verdict) << "  " << s.name << ": "
-                      << describe_comparison(g, s.thresholds) << '\n';
+            console.line(std::string(verdict_name(g.result.verdict)) + "  " + s.name + ": " +
+                         describe_comparison(g, s.thresholds));
     }
+    console.detail(s.name + ": " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                   ", " + seconds_text(s.seconds) + " (parse, load, render, compare)");
 }
 
 std::string summary(const GoldenCheckRun& run) {
@@ -97,58 +131,78 @@ std::string summary(const GoldenCheckRun& run) {
                     verdict_name(v);
             first = false;
         }
-    if (!run.written.empty())
-        text += "; " + std::to_string(run.written.size()) + " golden(s) written";
+    if (!run.written.empty()) {
+        // What the written goldens replaced, by verdict.
+        int replaced[5] = {}, missing = 0;
+        for (const SceneCheck& s : run.scenes)
+            for (const GoldenComparison& g : s.comparisons)
+                if (g.written) g.missing ? ++missing : ++replaced[int(g.replaced.verdict)];
+        std::string what;
+        for (Verdict v : {Verdict::warning, Verdict::failure, Verdict::mismatch,
+                          Verdict::file_error})
+            if (replaced[int(v)])
+                what += (what.empty() ? "" : ", ") + std::to_string(replaced[int(v)]) + " " +
+                        verdict_name(v);
+        if (missing) what += (what.empty() ? "" : ", ") + std::to_string(missing) + " new";
+        text += "; " + std::to_string(run.written.size()) + " golden" +
+                (run.written.size() == 1 ? "" : "s") + " written (" + what + ")";
+    }
     if (!run.orphans.empty()) text += "; " + std::to_string(run.orphans.size()) + " orphan(s)";
     return text;
 }
 
 int run_check(const CheckOptions& o) {
-    if (o.update) {
-        const char* ci = std::getenv("CI");
-        if (ci && *ci) {
-            print_error("--update refused: the CI environment variable is set (CI=" +
-                        std::string(ci) + "); update goldens on a workstation and commit them");
-            return exit_usage;
-        }
+    const Stopwatch start;
+    Console console(o.verbosity);
+    if (o.accept_warnings && !o.update)
+        throw UsageError("--accept-warnings: needs --update (it says which goldens --update may "
+                         "replace)");
+    if (o.allow_update_in_ci && !o.update)
+        throw UsageError("--allow-update-in-ci: needs --update");
+    if (o.update && !o.allow_update_in_ci) {
+        const std::string ci = ci_server_variable();
+        if (!ci.empty())
+            throw UsageError("--update refused: this looks like a CI server (" + ci +
+                             "); make goldens on a workstation and commit them, or pass "
+                             "--allow-update-in-ci to make them here on purpose");
     }
     std::error_code ec;
-    if (!fs::is_directory(o.golden_dir, ec)) {
-        print_error(o.golden_dir.string() + ": the golden folder does not exist" +
-                    (fs::exists(o.golden_dir, ec) ? " (it is not a folder)" : ""));
-        return exit_file_error;
-    }
-    if (fs::exists(o.report_dir, ec) && same_folder(o.report_dir, o.golden_dir)) {
-        print_error("--report " + o.report_dir.string() + ": must not be the golden folder");
-        return exit_usage;
-    }
+    if (fs::exists(o.report_dir, ec) && same_folder(o.report_dir, o.golden_dir))
+        throw UsageError("--report " + o.report_dir.string() + ": must not be the golden folder");
     std::vector<fs::path> scenes;
+    bool created = false;
     try {
-        scenes = expand_scene_arguments(o.scenes);
+        scenes = expand_scene_arguments(o.scenes, o.recursive);
+        check_golden_names_are_distinct(scenes);
+        created = prepare_golden_folder(o.golden_dir, o.update);
         prepare_report_folder(o.report_dir);
     } catch (const Error& e) {
-        print_error(e.what());
+        console.error(e.what());
         return exit_file_error;
     }
+    if (created)
+        console.line("check: created the golden folder " + o.golden_dir.string() + " (with its " +
+                     golden_marker_name + " marker)");
 
     GoldenCheckOptions options;
     options.golden_dir = o.golden_dir;
     options.report_dir = o.report_dir;
     options.threads = o.threads;
     options.update = o.update;
-    if (stderr_is_terminal())
-        options.progress = [](std::size_t i, std::size_t total, const std::string& stem) {
-            if (i < total)
-                std::cerr << "\r\033[K[" << i + 1 << "/" << total << "] " << stem << std::flush;
-            else
-                std::cerr << "\r\033[K" << std::flush;
-        };
+    options.accept_warnings = o.accept_warnings;
+    options.progress = [&console](std::size_t i, std::size_t total, const std::string& stem) {
+        if (i < total)
+            console.progress("[" + std::to_string(i + 1) + "/" + std::to_string(total) + "] " +
+                             stem);
+        else
+            console.end_progress();
+    };
+    options.on_case = [&console](const SceneCheck& s) { print_case_lines(s, console); };
     const GoldenCheckRun run = run_golden_check(scenes, options);
 
-    for (const SceneCheck& s : run.scenes) print_scene_lines(s);
     for (const fs::path& orphan : run.orphans)
-        std::cout << "orphan: " << orphan.string()
-                  << " (no scene beside the checked scenes compares a golden of that name)\n";
+        console.line("orphan: " + orphan.string() +
+                     " (no scene beside the checked scenes compares a golden of that name)");
 
     ReportContext context;
     context.golden_dir = o.golden_dir;
@@ -156,10 +210,11 @@ int run_check(const CheckOptions& o) {
     context.update = o.update;
     try {
         const fs::path page = write_check_report(run, context, o.report_dir);
-        std::cout << "check: " << summary(run) << "; report " << page.string() << std::endl;
+        console.line("check: " + summary(run) + "; report " + page.string() + " (" +
+                     seconds_text(start.elapsed_seconds()) + ")");
     } catch (const Error& e) {
-        std::cout << "check: " << summary(run) << std::endl;
-        print_error(e.what());
+        console.line("check: " + summary(run));
+        console.error(e.what());
         return exit_file_error;
     }
     return int(run.worst());
@@ -172,17 +227,28 @@ Subcommand add_check_command(CLI::App& app) {
     CLI::App* sub = app.add_subcommand(
         "check", "Render scenes and compare them with golden images; the exit code is the worst "
                  "verdict");
-    sub->add_option("scenes", options->scenes,
+    sub->add_option("SCENES", options->scenes,
                     "Scene files, or folders (every *.toml in them, sorted)")
         ->required();
-    sub->add_option("--golden", options->golden_dir, "The golden image folder (must exist)")
+    sub->add_option("--golden", options->golden_dir,
+                    "The golden image folder (must exist; --update creates it)")
+        ->type_name("DIR")
         ->required();
     sub->add_flag("--update", options->update,
-                  "Rewrite failing and missing goldens (refused when CI is set)");
+                  "Rewrite failing and missing goldens (refused on a CI server)");
+    sub->add_flag("--accept-warnings", options->accept_warnings,
+                  "With --update: rewrite WARNING goldens too");
+    sub->add_flag("--allow-update-in-ci", options->allow_update_in_ci,
+                  "With --update: make goldens on a CI server on purpose (e.g. in the CI "
+                  "container, for bit-identical goldens)");
+    sub->add_flag("-r,--recursive", options->recursive,
+                  "Search scene folders' sub-folders too");
     sub->add_option("--report", options->report_dir,
                     "Report folder: index.html, junit.xml, new images of failing scenes")
+        ->type_name("DIR")
         ->capture_default_str();
     add_threads_option(sub, options->threads);
+    add_verbosity_flags(sub, options->verbosity);
     sub->footer(footer);
     return {sub, [options] { return run_check(*options); }};
 }

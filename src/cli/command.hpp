@@ -1,8 +1,9 @@
 #pragma once
 // How a subcommand plugs into the command line: each src/cli/<name>_command.cpp defines one
 // add_<name>_command(app) that registers its CLI11 subcommand and returns the function to run
-// when it was chosen. The function returns the exit code; brougham::Error escaping it is
-// printed by main() as "brougham: error: ..." with exit code 1.
+// when it was chosen. The function returns the exit code; main() prints what escapes it as
+// "brougham: error: ..." with exit code 64 for a UsageError (usage_error.hpp) and 1 for any
+// other error.
 
 #include <CLI/CLI.hpp>
 
@@ -17,8 +18,19 @@ struct Subcommand {
     CommandAction action;
 };
 
-// Prints "brougham: warning: <message>" / "brougham: error: <message>" on stderr.
-void print_warning(const std::string& message);
+// Prints "brougham: error: <message>" on stderr (commands use their Console, console.hpp).
 void print_error(const std::string& message);
+
+// The exit codes of every subcommand, for `brougham --help` (README.md has the same table).
+inline constexpr const char* exit_codes_footer = R"(Exit codes:
+  0    success; compare and check: PASS
+  1    render, bench, quat: bad input (a scene, mesh or texture that cannot be used, an
+       output that cannot be written); compare and check: WARNING
+  2    compare, check: FAILURE (check: a missing golden too)
+  3    compare, check: size or channel MISMATCH
+  4    compare, check: FILE ERROR (an image, scene or folder that cannot be read)
+  64   usage error: an unknown command or option, a bad or missing argument
+  130  render, check: stopped by Ctrl-C (SIGINT) after the frame being written
+  128+N  killed by signal N (143 SIGTERM, 129 SIGHUP))";
 
 } // namespace brougham::cli

@@ -10,6 +10,8 @@
 #include "brougham/golden/image_compare.hpp"
 #include "brougham/image/image_io.hpp"
 #include "cli/command.hpp"
+#include "cli/console.hpp"
+#include "cli/option_checks.hpp"
 
 namespace brougham::cli {
 
@@ -21,6 +23,7 @@ struct CompareOptions {
     CompareThresholds thresholds;
     std::filesystem::path diff_path;
     bool json = false;
+    Verbosity verbosity = Verbosity::normal;
 };
 
 constexpr const char* decision_table = R"(Decision table (exit code: verdict):
@@ -34,7 +37,12 @@ constexpr const char* decision_table = R"(Decision table (exit code: verdict):
   1 WARNING     some pixel fails or warns, within those limits
 Values compare as the files decode them (8-bit as code/255). The same infinity,
 or NaN, on both sides is equal; any other non-finite difference is a FAILURE.
---diff writes a heatmap: black where equal, inferno up to --hard-fail.)";
+A channel named Z (an EXR's depth) has its own tolerance instead: its pixel fails
+when |new - ref| > --z-tolerance + --z-relative * |ref|; Z is not in the colour
+statistics and has no warning tier.
+--diff writes a heatmap: black where equal, inferno up to --hard-fail.
+The report goes to stdout (-q: none; --json: one JSON object instead); one summary
+line goes to stderr, and so does an error (MISMATCH, FILE ERROR).)";
 
 std::string number(double v, const char* format = "%.6g") {
     if (std::isnan(v)) return "nan";
@@ -60,6 +68,13 @@ void print_text(const CompareOptions& o, const CompareResult& r) {
                   << r.max_y << ") channel " << r.max_channel << '\n'
                   << "PSNR:           " << number(r.psnr, "%.2f") << " dB\n";
     }
+    if (r.has_z) {
+        std::cout << "Z max error:    " << number(r.z_max_error);
+        if (r.z_max_error > 0) std::cout << " at pixel (" << r.z_max_x << ", " << r.z_max_y << ")";
+        std::cout << "; " << r.z_failing_pixels << " pixels beyond "
+                  << number(o.thresholds.z_tolerance) << " + " << number(o.thresholds.z_relative)
+                  << " * |Z|\n";
+    }
     std::cout << "failing pixels: " << r.failing_pixels << " ("
               << number(r.failing_percent(), "%.4g") << " %, limit "
               << number(o.thresholds.fail_percent) << " %; above " << number(o.thresholds.fail)
@@ -70,12 +85,34 @@ void print_text(const CompareOptions& o, const CompareResult& r) {
               << ")\n";
 }
 
+// "compare: WARNING (exit 1): 0 failing pixels, 12288 warning pixels, max error 0.0039".
+std::string summary(const CompareResult& r) {
+    std::string text = std::string("compare: ") + verdict_name(r.verdict) + " (exit " +
+                       std::to_string(int(r.verdict)) + "): ";
+    if (r.identical) return text + "identical";
+    return text + std::to_string(r.failing_pixels) + " failing pixel" +
+           (r.failing_pixels == 1 ? "" : "s") + ", " + std::to_string(r.warning_pixels) +
+           " warning pixel" + (r.warning_pixels == 1 ? "" : "s") + ", max error " +
+           number(r.max_error) + " at (" + std::to_string(r.max_x) + ", " +
+           std::to_string(r.max_y) + ") " + r.max_channel;
+}
+
+std::string describe_image(const std::filesystem::path& path, const FloatImage& image) {
+    std::string channels;
+    for (const std::string& c : image.channels) channels += (channels.empty() ? "" : ",") + c;
+    return "read " + path.string() + ": " + std::to_string(image.width) + "x" +
+           std::to_string(image.height) + ", channels " + channels;
+}
+
 int run_compare(const CompareOptions& o) {
+    Console console(o.verbosity);
     CompareResult result;
     FloatImage new_image, reference;
     try {
         new_image = read_image(o.new_path);
+        console.detail(describe_image(o.new_path, new_image));
         reference = read_image(o.reference_path);
+        console.detail(describe_image(o.reference_path, reference));
         result = compare_images(new_image, reference, o.thresholds);
     } catch (const Error& e) {
         result.verdict = Verdict::file_error;
@@ -90,6 +127,8 @@ int run_compare(const CompareOptions& o) {
         try {
             HeatmapOptions heatmap;
             if (o.thresholds.hard_fail > 0) heatmap.full_scale = o.thresholds.hard_fail;
+            heatmap.z_tolerance = o.thresholds.z_tolerance;
+            heatmap.z_relative = o.thresholds.z_relative;
             write_heatmap(new_image, reference, o.diff_path, heatmap);
         } catch (const Error& e) {
             result.verdict = Verdict::file_error;
@@ -97,11 +136,16 @@ int run_compare(const CompareOptions& o) {
         }
     }
 
+    const bool compared =
+        result.verdict != Verdict::file_error && result.verdict != Verdict::mismatch;
     if (o.json)
         std::cout << to_json(result, o.thresholds) << std::endl;
-    else if (result.verdict != Verdict::file_error && result.verdict != Verdict::mismatch)
+    else if (compared && !console.quiet())
         print_text(o, result);
-    if (!result.reason.empty()) print_error(result.reason);
+    if (!result.reason.empty())
+        console.error(result.reason);
+    else
+        console.line(summary(result));
     return int(result.verdict);
 }
 
@@ -117,23 +161,39 @@ Subcommand add_compare_command(CLI::App& app) {
     sub->add_option("REF", options->reference_path, "The reference image")->required();
     sub->add_option("--fail", options->thresholds.fail,
                     "A pixel fails when a channel differs by more than this")
-        ->check(CLI::NonNegativeNumber)
+        ->type_name("T")
+        ->check(number_at_least(0))
         ->capture_default_str();
     sub->add_option("--fail-percent", options->thresholds.fail_percent,
-                    "FAILURE when more than this percentage of pixels fail")
-        ->check(CLI::Range(0.0, 100.0))
+                    "FAILURE when more than this percentage of pixels fail (0 to 100)")
+        ->type_name("P")
+        ->check(number_from(0, 100))
         ->capture_default_str();
     sub->add_option("--hard-fail", options->thresholds.hard_fail,
                     "FAILURE when any channel differs by more than this")
-        ->check(CLI::NonNegativeNumber)
+        ->type_name("H")
+        ->check(number_at_least(0))
         ->capture_default_str();
     sub->add_option("--warn", options->thresholds.warn,
                     "A pixel warns when a channel differs by more than this")
-        ->check(CLI::NonNegativeNumber)
+        ->type_name("T")
+        ->check(number_at_least(0))
+        ->capture_default_str();
+    sub->add_option("--z-tolerance", options->thresholds.z_tolerance,
+                    "Z (depth) fails beyond this absolute difference, world units")
+        ->type_name("T")
+        ->check(number_at_least(0))
+        ->capture_default_str();
+    sub->add_option("--z-relative", options->thresholds.z_relative,
+                    "plus this fraction of the reference's |Z|")
+        ->type_name("R")
+        ->check(number_at_least(0))
         ->capture_default_str();
     sub->add_option("--diff", options->diff_path,
-                    "Write a difference heatmap here (.png, .exr, ...; written atomically)");
+                    "Write a difference heatmap here (.png, .exr, ...; written atomically)")
+        ->type_name("FILE");
     sub->add_flag("--json", options->json, "Print the result as one JSON object");
+    add_verbosity_flags(sub, options->verbosity);
     sub->footer(decision_table);
     return {sub, [options] { return run_compare(*options); }};
 }

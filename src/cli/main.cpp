@@ -1,5 +1,7 @@
-// The brougham command line: parses arguments, runs one subcommand, maps errors to exit codes.
-// Everything else lives in brougham_core.
+// The brougham command line: parses arguments, runs one subcommand, maps errors to exit codes:
+// 0 success, 1 bad input (brougham::Error), 64 a usage error (every CLI11 error, and UsageError
+// from a command), and each command's own codes (compare and check: the verdict). Everything
+// else lives in brougham_core.
 
 #include <CLI/CLI.hpp>
 
@@ -11,14 +13,12 @@
 #include "brougham/core/version.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
+#include "cli/usage_error.hpp"
 
 namespace brougham::cli {
 
-void print_warning(const std::string& message) {
-    std::cerr << "brougham: warning: " << message << '\n';
-}
 void print_error(const std::string& message) {
-    std::cerr << "brougham: error: " << message << '\n';
+    std::cerr << "brougham: error: " << message << '\n' << std::flush;
 }
 
 } // namespace brougham::cli
@@ -26,27 +26,31 @@ void print_error(const std::string& message) {
 int main(int argc, char** argv) {
     using namespace brougham::cli;
     CLI::App app{"brougham: a CPU software rasterizer"};
+    app.name("brougham");
     app.set_version_flag("--version", std::string("brougham ") + brougham::version);
-    app.require_subcommand(0, 1);
+    app.require_subcommand(0, 1); // none: usage below, exit 64
+    app.footer(exit_codes_footer);
     const std::vector<Subcommand> subcommands = add_all_commands(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e);
-        return code == 0 ? 0 : 64; // every usage error is 64 (EX_USAGE)
+        if (e.get_exit_code() == 0) return app.exit(e); // --help, --version: stdout, exit 0
+        print_error(describe_parse_error(e, app));
+        return exit_usage;
     }
     for (const Subcommand& s : subcommands) {
         if (!s.app->parsed()) continue;
         try {
             return s.action();
-        } catch (const brougham::Error& e) {
+        } catch (const UsageError& e) {
             print_error(e.what());
-            return 1;
+            return exit_usage;
         } catch (const std::exception& e) {
             print_error(e.what());
             return 1;
         }
     }
-    std::cout << app.help();
-    return 0;
+    std::cerr << app.help();
+    print_error(no_command_message(app));
+    return exit_usage;
 }

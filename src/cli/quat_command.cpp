@@ -19,15 +19,20 @@
 #include "brougham/math/euler.hpp"
 #include "brougham/math/quaternion.hpp"
 #include "cli/command.hpp"
+#include "cli/console.hpp"
+#include "cli/option_checks.hpp"
+#include "cli/usage_error.hpp"
 
 namespace brougham::cli {
 
 namespace {
 
 struct QuatOptions {
-    std::string axis, angle, quaternion, euler, order = "XYZ";
+    std::string axis, angle, quaternion, euler;
+    EulerOrder order = EulerOrder::XYZ;
     bool json = false;
     bool tutorial = false;
+    Verbosity verbosity = Verbosity::normal;
 };
 
 constexpr float degrees_per_radian = 180.0f / std::numbers::pi_v<float>;
@@ -41,7 +46,44 @@ constexpr const char* euler_help = R"(Euler angles (--euler x,y,z --order XYZ):
   convention; three.js and glm::eulerAngleXYZ read the letters intrinsically.
   Orders: XYZ XZY YXZ YZX ZXY ZYX.)";
 
-// Parses `count` comma-separated finite numbers; errors name the option.
+// Fixed-point text with 6 decimals and no "-0.000000".
+std::string fixed(float v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6f", std::fabs(v) < 5e-7f ? 0.0f : v);
+    return buffer;
+}
+
+// `v` rounded to `decimals` places, without trailing zeros and without "-0": 540° of turn
+// computed in float is 179.99998°, and reads "180".
+std::string rounded(double v, int decimals) {
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
+    std::string text = buffer;
+    if (text.find('.') != std::string::npos) {
+        text.erase(text.find_last_not_of('0') + 1);
+        if (text.back() == '.') text.pop_back();
+    }
+    return text == "-0" ? "0" : text;
+}
+
+// A printed angle: degrees to 4 decimals, the precision a float rotation carries (about 1e-7
+// of a turn), so the noise of the float arithmetic is not printed as if it meant something.
+constexpr int angle_decimals = 4;
+
+// The axis/angle to print: the angle rounded; when it rounds to 0 the axis means nothing and
+// is +x, as Quaternion::axis() gives for the identity.
+struct AxisAngle {
+    glm::vec3 axis;
+    double degrees;
+};
+AxisAngle printed_axis_angle(const Quaternion& q) {
+    const double scale = std::pow(10.0, angle_decimals);
+    const double degrees = std::round(double(q.angle()) * degrees_per_radian * scale) / scale;
+    return {degrees == 0 ? glm::vec3(1, 0, 0) : q.axis(), degrees};
+}
+
+// Parses `count` comma-separated finite numbers; errors name the option (usage errors: the
+// argument is what is wrong).
 std::vector<float> parse_numbers(const std::string& option, const std::string& text,
                                  std::size_t count, const char* shape) {
     std::vector<float> values;
@@ -57,45 +99,51 @@ std::vector<float> parse_numbers(const std::string& option, const std::string& t
         const char* end = field.data() + field.size();
         const auto [ptr, ec] = std::from_chars(field.data(), end, value);
         if (field.empty() || ec != std::errc() || ptr != end)
-            throw Error(option + ": '" + field + "' is not a number (expected " + shape + ")");
+            throw UsageError(option + ": '" + field + "' is not a number (expected " + shape +
+                             ")");
         if (!std::isfinite(value) || !std::isfinite(static_cast<float>(value)))
-            throw Error(option + ": '" + field + "' is not a finite number");
+            throw UsageError(option + ": '" + field + "' is not a finite number");
         values.push_back(static_cast<float>(value));
         if (comma == std::string::npos) break;
         start = comma + 1;
     }
     if (values.size() != count)
-        throw Error(option + ": expected " + std::to_string(count) + " comma-separated numbers (" +
-                    shape + "), got " + std::to_string(values.size()));
+        throw UsageError(option + ": expected " + std::to_string(count) +
+                         " comma-separated numbers (" + shape + "), got " +
+                         std::to_string(values.size()));
     return values;
 }
 
 // The rotation the options describe, as a unit quaternion.
-Quaternion input_rotation(const QuatOptions& o) {
+Quaternion input_rotation(const QuatOptions& o, Console& console) {
     if (!o.axis.empty()) {
         const std::vector<float> a = parse_numbers("--axis", o.axis, 3, "x,y,z");
         const float degrees = parse_numbers("--angle", o.angle, 1, "degrees")[0];
         if (a[0] == 0 && a[1] == 0 && a[2] == 0)
-            throw Error("--axis: the zero vector has no direction");
+            throw UsageError("--axis: the zero vector has no direction");
+        console.detail("quat: axis (" + fixed(a[0]) + ", " + fixed(a[1]) + ", " + fixed(a[2]) +
+                       ") normalized, angle " + rounded(degrees, 4) + " degrees");
         return Quaternion::from_axis_angle({a[0], a[1], a[2]}, degrees / degrees_per_radian);
     }
     if (!o.quaternion.empty()) {
         const std::vector<float> v = parse_numbers("--quaternion", o.quaternion, 4, "w,x,y,z");
         const Quaternion q{v[0], v[1], v[2], v[3]};
         if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0)
-            throw Error("--quaternion: the zero quaternion is no rotation");
+            throw UsageError("--quaternion: the zero quaternion is no rotation");
         const Quaternion unit = q.normalized();
         if (!std::isfinite(unit.w + unit.x + unit.y + unit.z))
-            throw Error("--quaternion: components too large or too small to normalize");
+            throw UsageError("--quaternion: components too large or too small to normalize");
         const float length = std::sqrt(q.norm2());
         if (std::fabs(length - 1) > 1e-3f)
-            print_warning("--quaternion: |q| = " + std::to_string(length) + ", normalized");
+            console.warning("--quaternion: |q| = " + std::to_string(length) + ", normalized");
+        else
+            console.detail("quat: |q| = " + std::to_string(length) + ", normalized");
         return unit;
     }
     const std::vector<float> e = parse_numbers("--euler", o.euler, 3, "x,y,z in degrees");
-    const std::optional<EulerOrder> order = parse_euler_order(o.order);
-    if (!order) throw Error("--order: '" + o.order + "' is not one of XYZ XZY YXZ YZX ZXY ZYX");
-    return quaternion_from_euler(glm::vec3(e[0], e[1], e[2]) / degrees_per_radian, *order);
+    console.detail("quat: Euler angles x " + rounded(e[0], 4) + ", y " + rounded(e[1], 4) +
+                   ", z " + rounded(e[2], 4) + " degrees about the world axes, in the order given");
+    return quaternion_from_euler(glm::vec3(e[0], e[1], e[2]) / degrees_per_radian, o.order);
 }
 
 // The tutorial prints 2yz + 2wx at row 2, column 3 and 2yz − 2wx at row 3, column 2: the
@@ -119,12 +167,6 @@ float orthogonality_error(const glm::mat3& m) {
     return std::sqrt(sum);
 }
 
-// Fixed-point text with 6 decimals and no "-0.000000".
-std::string fixed(float v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6f", std::fabs(v) < 5e-7f ? 0.0f : v);
-    return buffer;
-}
 
 // The float as the double its shortest round-trip decimal names, so the JSON prints that
 // decimal ("0.5", "0.7071068"), which reads back as the same float; -0 prints as 0.
@@ -159,12 +201,12 @@ std::string text_row(const glm::mat3& m, int row, const bool mark[3]) {
 
 void print_json(const QuatOptions& o, const Quaternion& q) {
     const glm::mat3 m = q.to_mat3();
-    const glm::vec3 axis = q.axis();
+    const AxisAngle printed = printed_axis_angle(q);
     nlohmann::ordered_json j;
     j["quaternion"] = {exact(q.w), exact(q.x), exact(q.y), exact(q.z)};
     j["matrix"] = json_matrix(m);
-    j["axis"] = json_row(axis.x, axis.y, axis.z);
-    j["angle_deg"] = exact(q.angle() * degrees_per_radian);
+    j["axis"] = json_row(printed.axis.x, printed.axis.y, printed.axis.z);
+    j["angle_deg"] = printed.degrees;
     if (o.tutorial) {
         j["tutorial_matrix"] = json_matrix(tutorial_matrix(m));
         j["tutorial_wrong_entries"] = {{2, 3}, {3, 2}}; // 1-based (row, column)
@@ -210,14 +252,15 @@ void print_text(const QuatOptions& o, const Quaternion& q) {
     for (int c = 0; c < 3; ++c)
         std::cout << "  " << names[c] << " -> (" << fixed(m[c][0]) << ", " << fixed(m[c][1]) << ", "
                   << fixed(m[c][2]) << ")\n";
-    const glm::vec3 axis = q.axis();
-    std::cout << "\naxis/angle: axis (" << fixed(axis.x) << ", " << fixed(axis.y) << ", "
-              << fixed(axis.z) << "), angle " << fixed(q.angle() * degrees_per_radian)
-              << " degrees\n";
+    const AxisAngle printed = printed_axis_angle(q);
+    std::cout << "\naxis/angle: axis (" << fixed(printed.axis.x) << ", " << fixed(printed.axis.y)
+              << ", " << fixed(printed.axis.z) << "), angle "
+              << rounded(printed.degrees, angle_decimals) << " degrees\n";
 }
 
 int run_quat(const QuatOptions& o) {
-    const Quaternion q = input_rotation(o);
+    Console console(o.verbosity);
+    const Quaternion q = input_rotation(o, console);
     if (o.json)
         print_json(o, q);
     else
@@ -234,15 +277,27 @@ Subcommand add_quat_command(CLI::App& app) {
     sub->footer(euler_help);
     auto* input = sub->add_option_group("input", "exactly one way to give the rotation");
     CLI::Option* axis =
-        input->add_option("--axis", options->axis, "rotation axis x,y,z (any non-zero length)");
-    input->add_option("--quaternion", options->quaternion,
-                      "quaternion w,x,y,z (normalized; a warning if |q| is not 1)");
+        input->add_option("--axis", options->axis, "rotation axis x,y,z (any non-zero length)")
+            ->type_name("X,Y,Z");
+    input
+        ->add_option("--quaternion", options->quaternion,
+                     "quaternion w,x,y,z (normalized; a warning if |q| is not 1)")
+        ->type_name("W,X,Y,Z");
     CLI::Option* euler =
-        input->add_option("--euler", options->euler, "Euler angles x,y,z in degrees (see below)");
+        input->add_option("--euler", options->euler, "Euler angles x,y,z in degrees (see below)")
+            ->type_name("X,Y,Z");
     input->require_option(1);
     sub->add_option("--angle", options->angle, "rotation angle in degrees, with --axis")
+        ->type_name("DEGREES")
         ->needs(axis);
-    sub->add_option("--order", options->order, "Euler order, with --euler (default XYZ)")
+    add_choice_option(sub, "--order", options->order,
+                      {{"XYZ", EulerOrder::XYZ},
+                       {"XZY", EulerOrder::XZY},
+                       {"YXZ", EulerOrder::YXZ},
+                       {"YZX", EulerOrder::YZX},
+                       {"ZXY", EulerOrder::ZXY},
+                       {"ZYX", EulerOrder::ZYX}},
+                      "Euler order", "Euler order, with --euler (default XYZ)")
         ->needs(euler);
     axis->needs(sub->get_option("--angle"));
     sub->add_flag("--json", options->json,
@@ -250,6 +305,7 @@ Subcommand add_quat_command(CLI::App& app) {
                   R"( "axis": [x,y,z], "angle_deg": a})");
     sub->add_flag("--tutorial", options->tutorial,
                   "print the tutorial's matrix beside the correct one, wrong entries marked");
+    add_verbosity_flags(sub, options->verbosity);
     return {sub, [options] { return run_quat(*options); }};
 }
 

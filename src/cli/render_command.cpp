@@ -9,7 +9,6 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "brougham/assets/mesh_cache.hpp"
 #include "brougham/core/stopwatch.hpp"
@@ -24,7 +23,10 @@
 #include "brougham/scene/scene_parser.hpp"
 #include "brougham/views/view.hpp"
 #include "cli/command.hpp"
+#include "cli/console.hpp"
 #include "cli/render_options.hpp"
+#include "cli/stdout_output.hpp"
+#include "cli/usage_error.hpp"
 
 namespace brougham::cli {
 
@@ -32,7 +34,7 @@ namespace {
 
 struct RenderOptions {
     std::filesystem::path scene;
-    std::filesystem::path output;
+    std::string output; // empty: the default name; "-": stdout
     int width = 0, height = 0; // 0: the scene's
     int threads = 0;
     View view = View::shaded;
@@ -43,10 +45,26 @@ struct RenderOptions {
     bool resume = false;
     bool strict = false;
     bool stats = false;
+    Verbosity verbosity = Verbosity::normal;
 };
 
-void flush_warnings(Diagnostics& diagnostics) {
-    for (const std::string& w : diagnostics.take_warnings()) print_warning(w);
+constexpr const char* render_footer = R"(Output names:
+  Without -o a still scene writes <scene-stem>.png and an animated scene (one with
+  [animation]) writes each frame as <scene-stem>.####.png (spin.0000.png, ...), in the
+  current folder. -o names the file; its extension picks the format (.png, .exr, .tif,
+  .hdr, .jpg, .bmp, .tga, .ppm), and -o - writes a PNG to stdout. For frames, -o holds one
+  frame-number field, %04d or a run of # (four # are four zero-padded digits), filled in
+  for every frame, a single one included; %% is a literal %.
+Messages go to stderr: on a terminal a progress bar, otherwise one line per frame written;
+then one summary line. -q prints errors only, -v adds what was loaded and stage timings.
+Exit code:
+  0 the frames were written; 1 bad input (a scene, mesh or texture that cannot be used,
+  an output that cannot be written, a warning under --strict); 64 a usage error (an
+  unknown option, a bad --frames, --shard or -o pattern); 130 stopped by Ctrl-C after
+  the frame being written (every frame on disk is whole).)";
+
+void flush_warnings(Diagnostics& diagnostics, Console& console) {
+    for (const std::string& w : diagnostics.take_warnings()) console.warning(w);
 }
 
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
@@ -117,65 +135,81 @@ extern "C" void on_interrupt(int) {
     interrupted = 1;
 }
 
-// "frame 12/60 [#####     ]" on a terminal; nothing when stderr is not one.
-class ProgressBar {
-public:
-    explicit ProgressBar(std::size_t total)
-        : total_(total)
-        , enabled_(total > 1 && isatty(2)) {}
-    void update(std::size_t done) const {
-        if (!enabled_) return;
-        const std::size_t width = 30, filled = done * width / total_;
-        std::fprintf(stderr, "\rframe %zu/%zu [%s%s]", done, total_,
-                     std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str());
-        if (done == total_) std::fputc('\n', stderr);
-    }
-
-private:
-    std::size_t total_;
-    bool enabled_;
-};
-
 // Which frames a render draws and where each goes.
 struct FramePlan {
-    std::vector<int> frames;            // in order
-    bool sequence = false;              // a frame range (or a shard): -o is a pattern
-    std::string pattern;                // -o, or the default name
-    std::filesystem::path first_output; // the output of the range's first frame
+    std::vector<int> frames;  // in order
+    FrameRange range;         // the frames asked for (before the shard)
+    std::string pattern;      // -o, or the default name; a frame-number field or a plain name
+    bool to_stdout = false;   // -o -
 
     std::filesystem::path output_of(int frame) const {
-        return sequence ? frame_path(pattern, frame) : first_output;
+        return to_stdout ? std::filesystem::path("-") : frame_path(pattern, frame);
+    }
+    // The folder the frames go to, for the summary: "out/", or "./" for the current one.
+    std::string folder() const {
+        const std::string parent = std::filesystem::path(pattern).parent_path().string();
+        return parent.empty() ? "./" : parent + "/";
     }
 };
 
-FramePlan plan_frames(const RenderOptions& options, const Scene& scene) {
-    const FrameRange range = options.frames.empty()
-                                 ? FrameRange{0, scene.animation ? frame_count(scene) - 1 : 0}
-                                 : parse_frame_range(options.frames, frame_count(scene));
-    FramePlan plan;
-    plan.frames =
-        frames_to_render(range, options.shard.empty() ? Shard{} : parse_shard(options.shard));
-    plan.sequence = range.last > range.first || !options.shard.empty();
+// The default output name: <stem>.png for a still scene, <stem>.####.png for an animated one
+// (every frame, whatever the range, carries its number).
+std::string default_output(const RenderOptions& options, const Scene& scene) {
     const std::string stem = options.scene.stem().string();
-    plan.pattern = !options.output.empty() ? options.output.string()
-                   : plan.sequence         ? stem + ".%04d.png"
-                                           : stem + ".png";
-    if (plan.sequence && !is_frame_pattern(plan.pattern))
-        throw Error("-o " + plan.pattern + ": " + std::to_string(range.last - range.first + 1) +
-                    " frames need a frame-number pattern, e.g. out/frame_%04d.png");
-    plan.first_output =
-        plan.sequence ? frame_path(plan.pattern, range.first) : std::filesystem::path(plan.pattern);
+    return scene.animation ? stem + ".####.png" : stem + ".png";
+}
+
+FramePlan plan_frames(const RenderOptions& options, const Scene& scene) {
+    FramePlan plan;
+    Shard shard;
+    try {
+        plan.range = options.frames.empty()
+                         ? FrameRange{0, frame_count(scene) - 1}
+                         : parse_frame_range(options.frames, frame_count(scene));
+        if (!options.shard.empty()) shard = parse_shard(options.shard);
+    } catch (const Error& e) {
+        throw UsageError(e.what());
+    }
+    plan.frames = frames_to_render(plan.range, shard);
+    const std::size_t asked = std::size_t(plan.range.last - plan.range.first + 1);
+    const bool several = asked > 1 || !options.shard.empty(); // other files exist or will
+    plan.to_stdout = options.output == "-";
+    plan.pattern = options.output.empty() ? default_output(options, scene) : options.output;
+    if (plan.to_stdout) {
+        if (several)
+            throw UsageError("-o -: stdout takes one image; " + std::to_string(asked) +
+                             " frames need a frame-number pattern, e.g. -o frame_%04d.png");
+        if (options.stats)
+            throw UsageError("--stats: prints to stdout, which -o - fills with the image");
+        return plan;
+    }
+    try {
+        check_frame_pattern(plan.pattern);
+    } catch (const Error& e) {
+        throw UsageError(e.what());
+    }
+    if (several && !is_frame_pattern(plan.pattern)) {
+        const std::string suggestion = suggested_frame_pattern(plan.pattern);
+        throw UsageError("-o " + plan.pattern + ": " + std::to_string(asked) +
+                         " frames need a frame number in the name, e.g. -o " + suggestion +
+                         " (or a run of #: four # are four digits)");
+    }
     return plan;
 }
 
 // Refuses, before anything is loaded, every output that cannot be written or must not be:
 // an unknown format, a missing folder, an input of the render, a golden.
 void check_outputs(const FramePlan& plan, const Scene& scene) {
-    if (image_format_of(plan.first_output) == ImageFormat::unknown)
-        throw Error(
+    if (plan.to_stdout) {
+        check_stdout_takes_an_image();
+        return;
+    }
+    const std::filesystem::path first = plan.output_of(plan.range.first);
+    if (image_format_of(first) == ImageFormat::unknown)
+        throw UsageError(
             "-o " + plan.pattern +
             ": unknown image format (use .png, .exr, .tif, .hdr, .jpg, .bmp, .tga or .ppm)");
-    const std::filesystem::path folder = plan.first_output.parent_path();
+    const std::filesystem::path folder = first.parent_path();
     std::error_code folder_error;
     if (!folder.empty() && std::filesystem::exists(folder, folder_error) &&
         !std::filesystem::is_directory(folder, folder_error))
@@ -185,7 +219,7 @@ void check_outputs(const FramePlan& plan, const Scene& scene) {
         throw Error("-o " + plan.pattern + ": the folder '" + folder.string() +
                     "' does not exist (create it first)");
     for (const int frame : plan.frames) check_output_is_not_an_input(plan.output_of(frame), scene);
-    check_output_is_not_a_golden(plan.first_output);
+    check_output_is_not_a_golden(first);
 }
 
 struct FramesWritten {
@@ -193,11 +227,13 @@ struct FramesWritten {
     WriteSummary written;
 };
 
+
 // Draws, resolves and writes each planned frame with one renderer, stopping after the frame
-// being written when SIGINT arrives; phase times accumulate into `ms`.
+// being written when SIGINT arrives; phase times accumulate into `ms`. Says what it does on
+// `console`: the progress bar on a terminal, one line per frame off one (for a sequence).
 FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan, const Scene& scene,
                             const SceneAssets& assets, raster::DrawStats& stats,
-                            std::map<std::string, double>& ms) {
+                            std::map<std::string, double>& ms, Console& console) {
     RenderSettings settings;
     settings.rasterizer = options.rasterizer;
     settings.threads = options.threads;
@@ -206,41 +242,94 @@ FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan,
     Image image; // reused by every frame
     FramesWritten result;
     ms["draw"] = ms["resolve"] = ms["write"] = 0;
+    const std::size_t total = plan.frames.size();
+    const bool per_frame_lines = total > 1 && !console.terminal();
+    const auto counted = [&](int frame) {
+        return "frame " + std::to_string(frame) + ", " + std::to_string(result.done) + "/" +
+               std::to_string(total);
+    };
 
     interrupted = 0;
     const auto previous_handler = std::signal(SIGINT, on_interrupt);
-    const ProgressBar progress(plan.frames.size());
+    if (total > 1) console.progress(progress_bar("frame", 0, total));
     for (const int frame : plan.frames) {
         if (interrupted) break;
         const std::filesystem::path output = plan.output_of(frame);
         std::error_code ec;
-        if (options.resume && std::filesystem::exists(output, ec)) {
+        if (options.resume && !plan.to_stdout && std::filesystem::exists(output, ec)) {
             ++result.skipped;
-            progress.update(++result.done);
+            ++result.done;
+            if (per_frame_lines)
+                console.line("kept " + output.string() + " (" + counted(frame) +
+                             ": already there, --resume)");
+            if (total > 1) console.progress(progress_bar("frame", result.done, total));
             continue;
         }
-        Stopwatch phase;
+        Stopwatch phase, whole;
         const Scene posed = draw_frame(options.view, scene, assets, renderer, frame, fb, stats);
-        ms["draw"] += phase.lap_ms();
+        const double draw_ms = phase.lap_ms();
         resolve_frame(fb, posed, image, settings.threads);
-        ms["resolve"] += phase.lap_ms();
+        const double resolve_ms = phase.lap_ms();
         const WriteSummary frame_written =
-            write_view(options.view, posed, assets, fb, image, output);
+            plan.to_stdout ? write_to_stdout([&](const std::filesystem::path& file) {
+                return write_view(options.view, posed, assets, fb, image, file);
+            })
+                           : write_view(options.view, posed, assets, fb, image, output);
         result.written.nan_components += frame_written.nan_components;
-        ms["write"] += phase.lap_ms();
-        progress.update(++result.done);
+        const double write_ms = phase.lap_ms();
+        ms["draw"] += draw_ms;
+        ms["resolve"] += resolve_ms;
+        ms["write"] += write_ms;
+        ++result.done;
+        if (per_frame_lines)
+            console.line("wrote " + output.string() + " (" + counted(frame) + ", " +
+                         seconds_text(whole.elapsed_seconds()) + ")");
+        console.detail("frame " + std::to_string(frame) + ": draw " + ms_text(draw_ms) +
+                       ", resolve " + ms_text(resolve_ms) + ", write " + ms_text(write_ms));
+        if (total > 1) console.progress(progress_bar("frame", result.done, total));
     }
     std::signal(SIGINT, previous_handler);
+    console.end_progress();
     return result;
+}
+
+// "render: 60 frames written to out/ in 3.2 s", with the frames --resume kept.
+std::string render_summary(const FramePlan& plan, const FramesWritten& result, double seconds) {
+    const std::size_t written = result.done - result.skipped;
+    std::string text = "render: " + std::to_string(written) + " frame" + (written == 1 ? "" : "s") +
+                       " written to ";
+    if (plan.to_stdout)
+        text += "stdout";
+    else if (plan.frames.size() == 1)
+        text += plan.output_of(plan.frames.front()).string();
+    else
+        text += plan.folder();
+    if (result.skipped)
+        text += " (" + std::to_string(result.skipped) + " already there, kept by --resume)";
+    return text + " in " + seconds_text(seconds);
+}
+
+// The arguments' own syntax, before the scene is read: a bad --frames, --shard or -o pattern is
+// a usage error whatever the scene says.
+void check_arguments(const RenderOptions& options) {
+    try {
+        if (!options.frames.empty()) parse_frame_range(options.frames, 0);
+        if (!options.shard.empty()) parse_shard(options.shard);
+        if (!options.output.empty() && options.output != "-") check_frame_pattern(options.output);
+    } catch (const Error& e) {
+        throw UsageError(e.what());
+    }
 }
 
 int run_render(const RenderOptions& options) {
     const Stopwatch start;
+    check_arguments(options);
+    Console console(options.verbosity);
     std::map<std::string, double> ms;
     Diagnostics diagnostics(options.strict);
 
     Scene scene = parse_scene_file(options.scene, diagnostics, options.overrides);
-    flush_warnings(diagnostics);
+    flush_warnings(diagnostics, console);
     if (options.width) scene.image.width = options.width;
     if (options.height) scene.image.height = options.height;
 
@@ -252,23 +341,27 @@ int run_render(const RenderOptions& options) {
     MeshCache cache;
     const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
     check_view_attributes(options.view, scene, assets, diagnostics);
-    flush_warnings(diagnostics);
+    flush_warnings(diagnostics, console);
     ms["parse_load"] = start.elapsed_ms();
+    const int threads = options.rasterizer == RasterizerKind::reference
+                            ? 1
+                            : rasterizer_thread_count(options.threads);
+    console.detail(loaded_text(scene, assets));
+    console.detail("parse and load " + ms_text(ms["parse_load"]) + "; " +
+                   (options.rasterizer == RasterizerKind::tiled ? "tiled" : "reference") +
+                   " rasterizer, " + std::to_string(threads) + " thread(s)");
 
     raster::DrawStats stats;
-    const FramesWritten result = render_frames(options, plan, scene, assets, stats, ms);
+    const FramesWritten result = render_frames(options, plan, scene, assets, stats, ms, console);
     ms["total"] = start.elapsed_ms();
-    if (options.stats) {
-        const int threads = options.rasterizer == RasterizerKind::reference
-                                ? 1
-                                : rasterizer_thread_count(options.threads);
+    if (options.stats)
         print_stats_json(options, scene, threads, stats, result.written.nan_components, ms);
-    }
     if (interrupted) {
-        print_error("interrupted after " + std::to_string(result.done - result.skipped) +
-                    " frame(s); every frame written is complete");
+        console.error("interrupted after " + std::to_string(result.done - result.skipped) +
+                      " frame(s); every frame written is complete");
         return 130;
     }
+    console.line(render_summary(plan, result, start.elapsed_seconds()));
     return 0;
 }
 
@@ -278,34 +371,38 @@ Subcommand add_render_command(CLI::App& app) {
     auto options = std::make_shared<RenderOptions>();
     CLI::App* sub =
         app.add_subcommand("render", "Render a scene to PNG, EXR or another image format");
-    sub->add_option("scene", options->scene, "Scene file (TOML)")->required();
+    sub->add_option("SCENE", options->scene, "Scene file (TOML)")->required();
     sub->add_option("-o,--output", options->output,
-                    "Output image; the format follows the extension (default: <scene-stem>.png)");
+                    "Output image, its extension the format; - for a PNG on stdout (default: "
+                    "<scene-stem>.png, <scene-stem>.####.png for an animated scene)")
+        ->type_name("FILE");
     add_size_options(sub, options->width, options->height);
     add_threads_option(sub, options->threads);
-    const std::map<std::string, View> views{{"shaded", View::shaded},
-                                            {"depth", View::depth},
-                                            {"normals", View::normals},
-                                            {"overdraw", View::overdraw},
-                                            {"overdraw-heat", View::overdraw_heat},
-                                            {"uv", View::uv},
-                                            {"barycentric", View::barycentric},
-                                            {"wireframe", View::wireframe},
-                                            {"tiles", View::tiles}};
-    sub->add_option("--view", options->view,
-                    "What to write: shaded, depth, normals, overdraw, overdraw-heat, uv, "
-                    "barycentric, wireframe, tiles (docs/views.md)")
-        ->transform(CLI::CheckedTransformer(views, CLI::ignore_case));
+    add_choice_option(sub, "--view", options->view,
+                      {{"shaded", View::shaded},
+                       {"depth", View::depth},
+                       {"normals", View::normals},
+                       {"overdraw", View::overdraw},
+                       {"overdraw-heat", View::overdraw_heat},
+                       {"uv", View::uv},
+                       {"barycentric", View::barycentric},
+                       {"wireframe", View::wireframe},
+                       {"tiles", View::tiles}},
+                      "view", "What to write (default shaded; docs/views.md)");
     add_rasterizer_option(sub, options->rasterizer);
     add_set_option(sub, options->overrides);
     sub->add_option("--frames", options->frames,
-                    "Inclusive range of animation frames A:B (default: all); -o then needs a "
-                    "pattern such as out/frame_%04d.png");
+                    "Inclusive range of animation frames A:B, or one frame A (default: all); "
+                    "-o then needs a frame-number pattern such as out/frame_%04d.png")
+        ->type_name("A:B");
     sub->add_option("--shard", options->shard,
-                    "Render every n-th frame of the range starting at the i-th: i/n");
+                    "Render every n-th frame of the range starting at the i-th: i/n")
+        ->type_name("i/n");
     sub->add_flag("--resume", options->resume, "Skip frames whose output file already exists");
     sub->add_flag("--strict", options->strict, "Treat warnings as errors");
     sub->add_flag("--stats", options->stats, "Print one JSON line of counts and timings");
+    add_verbosity_flags(sub, options->verbosity);
+    sub->footer(render_footer);
     return {sub, [options] { return run_render(*options); }};
 }
 

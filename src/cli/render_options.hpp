@@ -3,39 +3,64 @@
 
 #include <CLI/CLI.hpp>
 
-#include <map>
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include "brougham/image/image.hpp"
 #include "brougham/render/scene_renderer.hpp"
+#include "brougham/scene/animation.hpp"
 #include "brougham/scene/scene.hpp"
+#include "brougham/scene/scene_assets.hpp"
+#include "cli/option_checks.hpp"
 
 namespace brougham::cli {
 
 inline void add_threads_option(CLI::App* sub, int& threads) {
-    sub->add_option("--threads", threads, "Rasterizer threads (default: all cores)")
-        ->check(CLI::Range(1, 1024));
+    sub->add_option("--threads", threads,
+                    "Rasterizer threads, 1 to 1024 (default: BROUGHAM_THREADS, else the CPUs "
+                    "this process may use, within its cgroup's CPU quota)")
+        ->type_name("N")
+        ->check(integer_from(1, 1024));
 }
 
 inline void add_size_options(CLI::App* sub, int& width, int& height) {
-    sub->add_option("--width", width, "Override [image] width")
-        ->check(CLI::Range(1, max_image_side));
-    sub->add_option("--height", height, "Override [image] height")
-        ->check(CLI::Range(1, max_image_side));
+    const std::string range = " (1 to " + std::to_string(max_image_side) + ")";
+    sub->add_option("--width", width, "Override [image] width" + range)
+        ->type_name("PIXELS")
+        ->check(integer_from(1, max_image_side));
+    sub->add_option("--height", height, "Override [image] height" + range)
+        ->type_name("PIXELS")
+        ->check(integer_from(1, max_image_side));
 }
 
 inline void add_rasterizer_option(CLI::App* sub, RasterizerKind& rasterizer) {
-    const std::map<std::string, RasterizerKind> rasterizers{
-        {"tiled", RasterizerKind::tiled}, {"reference", RasterizerKind::reference}};
-    sub->add_option("--rasterizer", rasterizer,
-                    "tiled (default, parallel) or reference (the scalar oracle)")
-        ->transform(CLI::CheckedTransformer(rasterizers, CLI::ignore_case));
+    add_choice_option(sub, "--rasterizer", rasterizer,
+                      {{"tiled", RasterizerKind::tiled}, {"reference", RasterizerKind::reference}},
+                      "rasterizer", "tiled (default, parallel) or reference (the scalar oracle)");
 }
 
 inline void add_set_option(CLI::App* sub, std::vector<std::string>& overrides) {
     sub->add_option("--set", overrides,
-                    "Override a scene value: key.path=value (TOML value), e.g. camera.fov_y=30");
+                    "Override a scene value: key.path=value (TOML value), e.g. camera.fov_y=30")
+        ->type_name("KEY=VALUE");
+}
+
+// What -v says was loaded.
+inline std::string loaded_text(const Scene& scene, const SceneAssets& assets) {
+    std::vector<const Mesh*> meshes;
+    std::size_t triangles = 0;
+    for (const ObjectAssets& object : assets.objects)
+        if (std::find(meshes.begin(), meshes.end(), object.mesh.get()) == meshes.end()) {
+            meshes.push_back(object.mesh.get());
+            triangles += object.mesh->indices.size() / 3;
+        }
+    return "loaded " + scene.file.string() + ": " + std::to_string(scene.objects.size()) +
+           " object(s), " + std::to_string(meshes.size()) + " mesh(es) with " +
+           std::to_string(triangles) + " triangles, " + std::to_string(scene.lights.size()) +
+           " light(s), " + std::to_string(scene.image.width) + "x" +
+           std::to_string(scene.image.height) + " at " + std::to_string(scene.image.samples) +
+           " sample(s) per pixel, " + std::to_string(frame_count(scene)) + " frame(s)";
 }
 
 } // namespace brougham::cli

@@ -1,7 +1,6 @@
 #include "brougham/frames/frame_sequence.hpp"
 
 #include <charconv>
-#include <cstdio>
 
 #include "brougham/core/diagnostics.hpp"
 
@@ -15,27 +14,56 @@ bool parse_int(std::string_view text, int& value) {
     return ec == std::errc() && end == text.data() + text.size();
 }
 
-// Scans the pattern; returns the number of frame conversions, or −1 for a malformed '%'.
-// Fills `width` and `zero_pad` from the (last) conversion.
-int scan_pattern(const std::string& pattern, int& width, bool& zero_pad) {
-    int conversions = 0;
+// One piece of a pattern: literal text, or the frame-number field.
+struct PatternPiece {
+    std::string literal;  // when !field
+    bool field = false;   // the frame number goes here
+    int width = 0;        // at least this many digits
+    bool zero_pad = true; // pad with '0' (else ' ')
+};
+
+// Splits the pattern into pieces; throws the documented Error for a malformed '%' or a
+// second field.
+std::vector<PatternPiece> parse_pattern(const std::string& pattern) {
+    const auto fail = [&](const std::string& why) -> std::vector<PatternPiece> {
+        throw Error("-o " + pattern + ": " + why);
+    };
+    std::vector<PatternPiece> pieces(1);
+    int fields = 0;
+    const auto add_field = [&](int width, bool zero_pad) {
+        if (++fields > 1) fail("more than one frame-number field (one %04d or one run of #)");
+        pieces.push_back({"", true, width, zero_pad});
+        pieces.push_back({});
+    };
     for (std::size_t i = 0; i < pattern.size(); ++i) {
-        if (pattern[i] != '%') continue;
-        if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
-            ++i;
-            continue;
+        const char c = pattern[i];
+        if (c == '#') {
+            std::size_t j = i;
+            while (j < pattern.size() && pattern[j] == '#') ++j;
+            add_field(int(j - i), true);
+            i = j - 1;
+        } else if (c == '%') {
+            if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
+                pieces.back().literal += '%';
+                ++i;
+                continue;
+            }
+            std::size_t j = i + 1;
+            const bool zero_pad = j < pattern.size() && pattern[j] == '0';
+            if (zero_pad) ++j;
+            int width = 0;
+            while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9' && width < 100)
+                width = width * 10 + (pattern[j++] - '0');
+            if (j >= pattern.size() || pattern[j] != 'd')
+                fail("only %d, %Nd or %0Nd (or a run of #) may hold the frame number; write %% "
+                     "for a '%'");
+            add_field(width, zero_pad);
+            i = j;
+        } else {
+            pieces.back().literal += c;
         }
-        std::size_t j = i + 1;
-        zero_pad = j < pattern.size() && pattern[j] == '0';
-        if (zero_pad) ++j;
-        width = 0;
-        while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9' && width < 100)
-            width = width * 10 + (pattern[j++] - '0');
-        if (j >= pattern.size() || pattern[j] != 'd') return -1;
-        ++conversions;
-        i = j;
     }
-    return conversions;
+    return pieces;
 }
 
 } // namespace
@@ -56,7 +84,7 @@ FrameRange parse_frame_range(const std::string& text, int frame_count) {
     }
     if (range.first < 0) fail("frames start at 0");
     if (range.last < range.first) fail("the range is reversed");
-    if (range.last >= frame_count)
+    if (frame_count > 0 && range.last >= frame_count)
         fail("the scene has " + std::to_string(frame_count) + " frame" +
              (frame_count == 1 ? "" : "s") + " (0:" + std::to_string(frame_count - 1) + ")");
     return range;
@@ -81,36 +109,39 @@ std::vector<int> frames_to_render(FrameRange range, Shard shard) {
 }
 
 bool is_frame_pattern(const std::string& pattern) {
-    int width = 0;
-    bool zero_pad = false;
-    return scan_pattern(pattern, width, zero_pad) == 1;
+    try {
+        return parse_pattern(pattern).size() == 3;
+    } catch (const Error&) {
+        return false;
+    }
+}
+
+void check_frame_pattern(const std::string& pattern) {
+    parse_pattern(pattern);
 }
 
 std::filesystem::path frame_path(const std::string& pattern, int frame) {
-    int width = 0;
-    bool zero_pad = false;
-    const int conversions = scan_pattern(pattern, width, zero_pad);
-    if (conversions < 0)
-        throw Error("-o " + pattern + ": only %d, %Nd or %0Nd (and %% for '%') are allowed");
-    if (conversions > 1) throw Error("-o " + pattern + ": more than one frame number");
     std::string out;
-    for (std::size_t i = 0; i < pattern.size(); ++i) {
-        if (pattern[i] != '%') {
-            out += pattern[i];
-            continue;
-        }
-        if (pattern[i + 1] == '%') {
-            out += '%';
-            ++i;
+    for (const PatternPiece& piece : parse_pattern(pattern)) {
+        if (!piece.field) {
+            out += piece.literal;
             continue;
         }
         std::string number = std::to_string(frame);
-        if (int(number.size()) < width)
-            number.insert(0, std::size_t(width) - number.size(), zero_pad ? '0' : ' ');
+        if (int(number.size()) < piece.width)
+            number.insert(0, std::size_t(piece.width) - number.size(), piece.zero_pad ? '0' : ' ');
         out += number;
-        i = pattern.find('d', i);
     }
     return out;
+}
+
+std::string suggested_frame_pattern(const std::string& output) {
+    const std::filesystem::path path(output);
+    const std::string stem = path.stem().string();
+    const std::filesystem::path named =
+        path.parent_path() / ((stem.empty() ? "frame" : stem) + "_%04d" +
+                              path.extension().string());
+    return named.string();
 }
 
 } // namespace brougham

@@ -39,11 +39,20 @@ std::string to_json(const CompareResult& r, const CompareThresholds& t) {
         j["failing_percent"] = number_or_null(r.failing_percent());
         j["warning_pixels"] = r.warning_pixels;
         j["pixels"] = r.pixel_count();
+        if (r.has_z) { // an image with a Z channel: its own figures (image_compare.hpp)
+            j["z_max_error"] = number_or_null(r.z_max_error);
+            j["z_max_pixel"] = {r.z_max_x, r.z_max_y};
+            j["z_failing_pixels"] = r.z_failing_pixels;
+        }
     }
     j["thresholds"] = {{"fail", number_or_null(t.fail)},
                        {"fail_percent", number_or_null(t.fail_percent)},
                        {"hard_fail", number_or_null(t.hard_fail)},
                        {"warn", number_or_null(t.warn)}};
+    if (r.has_z) {
+        j["thresholds"]["z_tolerance"] = number_or_null(t.z_tolerance);
+        j["thresholds"]["z_relative"] = number_or_null(t.z_relative);
+    }
     // Invalid UTF-8 in a path (a reason) is replaced, never thrown.
     return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <random>
 #include <set>
 #include <span>
@@ -123,7 +124,9 @@ GoldenComparison compare_with_golden(const FrameContext& c, const fs::path& gold
         comparison.result.verdict = Verdict::failure;
         comparison.result.width = new_image.width;
         comparison.result.height = new_image.height;
-        comparison.result.reason = "no golden (" + golden.string() + " or .exr)";
+        comparison.result.reason =
+            is_exr(golden) ? "no golden (" + golden.string() + ", as [test] format = \"exr\" asks)"
+                           : "no golden (" + golden.string() + " or .exr)";
     } else {
         FloatImage golden_image;
         try {
@@ -143,15 +146,20 @@ GoldenComparison compare_with_golden(const FrameContext& c, const fs::path& gold
             } else {
                 HeatmapOptions heatmap;
                 if (c.thresholds.hard_fail > 0) heatmap.full_scale = c.thresholds.hard_fail;
+                heatmap.z_tolerance = c.thresholds.z_tolerance;
+                heatmap.z_relative = c.thresholds.z_relative;
                 const fs::path diff = c.scratch / (golden.filename().string() + ".diff.png");
                 write_heatmap(new_image, golden_image, diff, heatmap);
                 comparison.diff_png = file_bytes(diff);
             }
         }
     }
-    if (c.options.update && comparison.failed()) {
+    const bool accept = comparison.failed() || (c.options.accept_warnings &&
+                                                comparison.result.verdict == Verdict::warning);
+    if (c.options.update && accept) {
         write_bytes(golden, file_bytes(new_path));
         comparison.written = true;
+        comparison.replaced = comparison.result;
         comparison.result = compare_images(new_image, new_image, c.thresholds);
         comparison.golden_png = new_png;
         c.run.written.push_back(golden);
@@ -204,13 +212,16 @@ void check_frame(const FrameContext& c, const SceneAssets& assets, const std::st
     const fs::path golden_exr = c.options.golden_dir / (base + ".exr");
     std::vector<GoldenComparison> comparisons;
     const bool has_png = fs::exists(golden_png), has_exr = fs::exists(golden_exr);
-    if (has_png || !has_exr)
+    // The golden the scene must have: its [test] format's; a PNG one may be an EXR instead.
+    const bool wants_exr = c.scene.test.format == GoldenFormat::exr;
+    const bool missing_png = !wants_exr && !has_png && !has_exr;
+    if (has_png || missing_png)
         comparisons.push_back(
-            compare_with_golden(c, golden_png, scratch_png, new_png, frame, !has_png && !has_exr));
-    if (has_exr) {
+            compare_with_golden(c, golden_png, scratch_png, new_png, frame, missing_png));
+    if (has_exr || wants_exr) {
         write_image(image, scratch_exr);
         comparisons.push_back(
-            compare_with_golden(c, golden_exr, scratch_exr, new_png, frame, false));
+            compare_with_golden(c, golden_exr, scratch_exr, new_png, frame, !has_exr));
     }
     update_report_files(c.options.report_dir, base, scratch_png, scratch_exr, comparisons);
     for (GoldenComparison& g : comparisons) check.comparisons.push_back(std::move(g));
@@ -228,10 +239,17 @@ void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options, 
     first.name = first.stem;
     try {
         Diagnostics diagnostics;
-        const Scene scene = parse_scene_file(scene_file, diagnostics);
+        Scene scene;
+        try {
+            scene = parse_scene_file(scene_file, diagnostics);
+        } catch (const Error&) {
+            first.scene_error = fs::is_regular_file(scene_file); // read, but does not parse
+            throw;
+        }
         first.thresholds = thresholds_for(scene.test);
         first.custom_thresholds =
-            scene.test.fail || scene.test.fail_percent || scene.test.hard_fail || scene.test.warn;
+            scene.test.fail || scene.test.fail_percent || scene.test.hard_fail || scene.test.warn ||
+            scene.test.z_tolerance || scene.test.z_relative;
         const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
         first.warnings = diagnostics.warnings();
         RenderSettings settings;
@@ -256,12 +274,14 @@ void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options, 
             }
             check.seconds = case_time.lap_ms() / 1000.0;
             run.scenes.push_back(std::move(check));
+            if (options.on_case) options.on_case(run.scenes.back());
         }
     } catch (const std::exception& e) {
         first.verdict = Verdict::file_error;
         first.error = e.what();
         first.seconds = case_time.elapsed_seconds();
         run.scenes.push_back(std::move(first));
+        if (options.on_case) options.on_case(run.scenes.back());
     }
 }
 
@@ -286,17 +306,36 @@ std::size_t GoldenCheckRun::scene_count() const {
     return count;
 }
 
-std::vector<fs::path> expand_scene_arguments(const std::vector<fs::path>& arguments) {
+std::vector<fs::path> expand_scene_arguments(const std::vector<fs::path>& arguments,
+                                             bool recursive) {
     std::vector<fs::path> scenes;
+    const auto is_scene = [](const fs::directory_entry& entry, std::error_code& ec) {
+        return entry.path().extension() == ".toml" && entry.is_regular_file(ec);
+    };
     for (const fs::path& argument : arguments) {
         std::error_code ec;
         if (fs::is_directory(argument, ec)) {
             std::vector<fs::path> found;
-            for (const fs::directory_entry& entry : fs::directory_iterator(argument, ec))
-                if (entry.path().extension() == ".toml" && entry.is_regular_file(ec))
-                    found.push_back(entry.path());
+            std::size_t below = 0; // scenes in sub-folders, when not searched
+            if (recursive) {
+                for (const fs::directory_entry& entry : fs::recursive_directory_iterator(
+                         argument, fs::directory_options::skip_permission_denied, ec))
+                    if (is_scene(entry, ec)) found.push_back(entry.path());
+            } else {
+                for (const fs::directory_entry& entry : fs::directory_iterator(argument, ec)) {
+                    if (is_scene(entry, ec)) found.push_back(entry.path());
+                    if (entry.is_directory(ec))
+                        for (const fs::directory_entry& inner : fs::recursive_directory_iterator(
+                                 entry.path(), fs::directory_options::skip_permission_denied, ec))
+                            below += is_scene(inner, ec);
+                }
+            }
             if (ec) throw Error(argument.string() + ": cannot list the folder: " + ec.message());
-            if (found.empty()) throw Error(argument.string() + ": no *.toml scenes in this folder");
+            if (found.empty())
+                throw Error(argument.string() + ": no *.toml scenes in this folder" +
+                            (below ? " (its sub-folders hold " + std::to_string(below) +
+                                         "; add --recursive to check them)"
+                                   : std::string()));
             std::sort(found.begin(), found.end());
             scenes.insert(scenes.end(), found.begin(), found.end());
         } else if (fs::exists(argument, ec)) {
@@ -308,12 +347,60 @@ std::vector<fs::path> expand_scene_arguments(const std::vector<fs::path>& argume
     return scenes;
 }
 
+void check_golden_names_are_distinct(const std::vector<fs::path>& scene_files) {
+    std::map<std::string, fs::path> owner; // golden base name → the scene that compares it
+    for (const fs::path& scene_file : scene_files) {
+        const std::string stem = scene_file.stem().string();
+        std::vector<std::string> names{stem};
+        try {
+            Diagnostics ignored;
+            const Scene scene = parse_scene_file(scene_file, ignored);
+            names.clear();
+            for (int frame : checked_frames(scene)) names.push_back(golden_base_name(scene, stem, frame));
+        } catch (const std::exception&) {
+        }
+        for (const std::string& name : names) {
+            const auto [at, inserted] = owner.emplace(name, scene_file);
+            if (inserted) continue;
+            std::error_code ec;
+            if (fs::equivalent(at->second, scene_file, ec)) break; // one scene named twice
+            throw Error(at->second.string() + " and " + scene_file.string() +
+                        " would share the golden '" + name +
+                        "' (rename one, or check them against separate --golden folders)");
+        }
+    }
+}
+
+bool prepare_golden_folder(const fs::path& golden_dir, bool create) {
+    std::error_code ec;
+    if (fs::is_directory(golden_dir, ec)) return false;
+    if (fs::exists(golden_dir, ec))
+        throw Error(golden_dir.string() + ": the golden folder is not a folder");
+    if (!create)
+        throw Error(golden_dir.string() +
+                    ": the golden folder does not exist (check --update creates it)");
+    const fs::path parent = fs::absolute(golden_dir, ec).lexically_normal().parent_path();
+    if (!fs::is_directory(parent, ec))
+        throw Error(golden_dir.string() + ": the golden folder does not exist, nor does its "
+                                          "parent folder '" +
+                    parent.string() + "' (check the path; --update creates only the last folder)");
+    if (!fs::create_directory(golden_dir, ec) && ec)
+        throw Error(golden_dir.string() + ": cannot create the golden folder: " + ec.message());
+    const std::string marker =
+        "This folder holds golden images: `brougham render -o` refuses to write here;\n"
+        "`brougham check --update` changes them.\n";
+    write_bytes(golden_dir / golden_marker_name, marker);
+    return true;
+}
+
 CompareThresholds thresholds_for(const GoldenTolerances& test) {
     CompareThresholds t;
     if (test.fail) t.fail = *test.fail;
     if (test.fail_percent) t.fail_percent = *test.fail_percent;
     if (test.hard_fail) t.hard_fail = *test.hard_fail;
     if (test.warn) t.warn = *test.warn;
+    if (test.z_tolerance) t.z_tolerance = *test.z_tolerance;
+    if (test.z_relative) t.z_relative = *test.z_relative;
     return t;
 }
 
@@ -379,6 +466,9 @@ GoldenCheckRun run_golden_check(const std::vector<fs::path>& scene_files,
     GoldenCheckRun run;
     ScratchFolder scratch;
     MeshCache cache;
+    // Every comparison reads images through the OpenImageIO module: load it now, so the first
+    // case's time is its own work, not the process's start-up.
+    load_image_plugin();
     for (std::size_t i = 0; i < scene_files.size(); ++i) {
         if (options.progress) options.progress(i, scene_files.size(), scene_files[i].stem());
         check_scene(scene_files[i], options, cache, scratch.path(), run);

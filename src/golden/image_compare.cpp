@@ -51,7 +51,7 @@ std::string match_channels(const FloatImage& new_image, const FloatImage& refere
 }
 
 void check_thresholds(const CompareThresholds& t) {
-    for (double v : {t.fail, t.fail_percent, t.hard_fail, t.warn})
+    for (double v : {t.fail, t.fail_percent, t.hard_fail, t.warn, t.z_tolerance, t.z_relative})
         if (!(v >= 0)) throw std::invalid_argument("compare thresholds must be >= 0");
 }
 
@@ -87,32 +87,63 @@ CompareResult compare_images(const FloatImage& new_image, const FloatImage& refe
         return result;
     }
 
+    // The colour channels go to OIIO (every channel but Z); Z is settled here (see the header).
+    const std::size_t n = new_image.pixel_count(), nch = new_image.channel_count();
+    const int z = new_image.find_channel("Z");
+    result.has_z = z >= 0;
+    std::vector<std::size_t> colour; // channel indices of new_image
+    for (std::size_t c = 0; c < nch; ++c)
+        if (int(c) != z) colour.push_back(c);
+    const std::size_t ncol = colour.size();
+
     // Settle non-finite values, pixel by pixel: equal ones become 0 on both sides; a pixel
     // with an unmatched one is taken out of OIIO's view (zeroed on both sides) and counted
     // here as failing with an infinite error.
-    const std::size_t n = new_image.pixel_count(), nch = new_image.channel_count();
-    std::vector<float> a(n * nch), b(n * nch);
+    std::vector<float> a(n * ncol), b(n * ncol);
+    std::vector<bool> z_fails(result.has_z ? n : 0), colour_unmatched(result.has_z ? n : 0);
     bool identical = true;
     std::size_t unmatched_pixels = 0;
     for (std::size_t p = 0; p < n; ++p) {
         bool unmatched = false;
         std::size_t unmatched_channel = 0;
-        for (std::size_t c = 0; c < nch; ++c) {
+        for (std::size_t k = 0; k < ncol; ++k) {
+            const std::size_t c = colour[k];
             const float va = new_image.values[p * nch + c];
             const float vb = reference.values[p * reference.channel_count() + ref_channel[c]];
             const bool same = same_value(va, vb);
             identical = identical && same;
             const bool finite = std::isfinite(va) && std::isfinite(vb);
-            a[p * nch + c] = same && !finite ? 0.0f : va;
-            b[p * nch + c] = same && !finite ? 0.0f : vb;
+            a[p * ncol + k] = same && !finite ? 0.0f : va;
+            b[p * ncol + k] = same && !finite ? 0.0f : vb;
             if (!same && !finite && !unmatched) {
                 unmatched = true;
                 unmatched_channel = c;
             }
         }
+        if (result.has_z) {
+            const float za = new_image.values[p * nch + std::size_t(z)];
+            const float zb =
+                reference.values[p * reference.channel_count() + ref_channel[std::size_t(z)]];
+            if (!same_value(za, zb)) {
+                identical = false;
+                const double d = std::isfinite(za) && std::isfinite(zb)
+                                     ? std::abs(double(za) - double(zb))
+                                     : infinity;
+                if (d > thresholds.z_tolerance + thresholds.z_relative * std::abs(double(zb))) {
+                    z_fails[p] = true;
+                    ++result.z_failing_pixels;
+                }
+                if (d > result.z_max_error) {
+                    result.z_max_error = d;
+                    result.z_max_x = int(p % std::size_t(new_image.width));
+                    result.z_max_y = int(p / std::size_t(new_image.width));
+                }
+            }
+            colour_unmatched[p] = unmatched;
+        }
         if (!unmatched) continue;
-        std::fill_n(a.begin() + std::ptrdiff_t(p * nch), nch, 0.0f);
-        std::fill_n(b.begin() + std::ptrdiff_t(p * nch), nch, 0.0f);
+        std::fill_n(a.begin() + std::ptrdiff_t(p * ncol), ncol, 0.0f);
+        std::fill_n(b.begin() + std::ptrdiff_t(p * ncol), ncol, 0.0f);
         if (unmatched_pixels++ == 0) {
             result.max_x = int(p % std::size_t(new_image.width));
             result.max_y = int(p / std::size_t(new_image.width));
@@ -126,29 +157,48 @@ CompareResult compare_images(const FloatImage& new_image, const FloatImage& refe
         return result;
     }
 
-    const oiio_plugin::CompareStats stats =
-        oiio_plugin::functions().compare(a.data(), b.data(), new_image.width, new_image.height,
-                                         int(nch), float(thresholds.fail), float(thresholds.warn));
+    oiio_plugin::CompareStats stats;
+    if (ncol > 0)
+        stats = oiio_plugin::functions().compare(a.data(), b.data(), new_image.width,
+                                                 new_image.height, int(ncol),
+                                                 float(thresholds.fail), float(thresholds.warn));
     if (unmatched_pixels > 0) {
         result.mean_error = result.rms_error = result.max_error = infinity;
         result.psnr = -infinity;
-    } else {
+    } else if (ncol > 0) {
         result.mean_error = stats.mean_error;
         result.rms_error = stats.rms_error;
         result.psnr = stats.psnr;
         result.max_error = stats.max_error;
         result.max_x = stats.max_x;
         result.max_y = stats.max_y;
-        result.max_channel = new_image.channels[std::size_t(stats.max_channel)];
+        result.max_channel = new_image.channels[colour[std::size_t(stats.max_channel)]];
     }
     // OIIO's nwarn counts every pixel above `warn`, failing ones included.
     result.failing_pixels = stats.failing + unmatched_pixels;
     result.warning_pixels = stats.warning > stats.failing ? stats.warning - stats.failing : 0;
+    bool any_warning = stats.warning > 0;
+    if (result.z_failing_pixels > 0) {
+        // A pixel whose Z fails fails once: add those whose colour does not fail already, and
+        // take out of the warning count those whose colour only warns.
+        for (std::size_t p = 0; p < n; ++p) {
+            if (!z_fails[p]) continue;
+            float largest = 0;
+            for (std::size_t k = 0; k < ncol; ++k)
+                largest = std::max(largest, std::abs(a[p * ncol + k] - b[p * ncol + k]));
+            if (colour_unmatched[p] || largest > float(thresholds.fail)) continue;
+            ++result.failing_pixels;
+            if (largest > float(thresholds.warn) && result.warning_pixels > 0)
+                --result.warning_pixels;
+        }
+        any_warning = true;
+    }
 
     const double failing_limit = thresholds.fail_percent / 100.0 * double(n);
-    if (double(result.failing_pixels) > failing_limit || result.max_error > thresholds.hard_fail)
+    if (double(result.failing_pixels) > failing_limit || result.max_error > thresholds.hard_fail ||
+        std::isinf(result.z_max_error))
         result.verdict = Verdict::failure;
-    else if (result.failing_pixels > 0 || stats.warning > 0)
+    else if (result.failing_pixels > 0 || any_warning)
         result.verdict = Verdict::warning;
     else
         result.verdict = Verdict::pass;
@@ -182,9 +232,11 @@ FloatImage make_heatmap(const FloatImage& new_image, const FloatImage& reference
 
     // Largest channel difference per pixel, then its place on the colour map.
     const std::size_t n = new_image.pixel_count(), nch = new_image.channel_count();
-    std::vector<double> difference(n, 0.0);
+    const int z = new_image.find_channel("Z");
+    std::vector<double> difference(n, 0.0); // 0 exactly where the pixel is equal
     std::vector<float> position(n);
     for (std::size_t p = 0; p < n; ++p) {
+        double t = 0; // the pixel's place on the map before clamping
         for (std::size_t c = 0; c < nch; ++c) {
             const float va = new_image.values[p * nch + c];
             const float vb = reference.values[p * reference.channel_count() + ref_channel[c]];
@@ -193,9 +245,11 @@ FloatImage make_heatmap(const FloatImage& new_image, const FloatImage& reference
                                  ? std::abs(double(va) - double(vb))
                                  : infinity;
             difference[p] = std::max(difference[p], d);
+            const double scale =
+                int(c) == z ? 3 * (options.z_tolerance + options.z_relative * std::abs(double(vb)))
+                            : options.full_scale;
+            t = std::max(t, scale > 0 ? d / scale : 1.0);
         }
-        const double t = options.full_scale > 0 ? difference[p] / options.full_scale
-                                                : (difference[p] > 0 ? 1.0 : 0.0);
         position[p] = float(std::min(t, 1.0));
     }
 

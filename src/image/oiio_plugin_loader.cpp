@@ -86,4 +86,8 @@ FloatImage read_image(const std::filesystem::path& path) {
     return oiio_plugin::functions().read_image(path);
 }
 
+void load_image_plugin() {
+    (void)oiio_plugin::functions();
+}
+
 } // namespace brougham

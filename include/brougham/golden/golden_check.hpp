@@ -10,10 +10,13 @@
 //     <golden>/<stem>.<frame>.png  and  .exr                 (with `[test] frames`)
 // Each present golden is compared with a fresh render written in the same format (PNG: sRGB
 // 8-bit; EXR: linear R,G,B,A,Z) under the scene's `[test]` tolerances (else the compare
-// defaults). When neither file exists the PNG golden is reported *missing*, a FAILURE.
+// defaults). A scene's `[test] format` ("png", the default, or "exr") names the golden it
+// must have: when that file is absent (for "png": when neither file exists) it is reported
+// *missing*, a FAILURE.
 // A case's verdict is the worst of its comparisons; a frame that cannot be rendered is that
 // case's FILE ERROR, and a scene that cannot be parsed or loaded is one FILE ERROR case named
-// <stem>. `[test] frames` outside `[animation] frames`, or without `[animation]`, is a
+// <stem> (`scene_error` tells a scene that does not parse, whose located message the report
+// shows as a failure of the scene). `[test] frames` outside `[animation] frames`, or without `[animation]`, is a
 // parse error located at the key (scene-format.md).
 //
 // What is written, and where:
@@ -22,8 +25,9 @@
 //     compared, the heatmap `<base>.diff.png` (`<base>.exr-diff.png` for the EXR), where
 //     <base> is the golden's name without its extension. Stale files of those names from an
 //     earlier run are removed for comparisons that now pass.
-//   - in the golden folder, only under `update`: each failing or missing golden is rewritten
-//     with the new render (its comparison then counts as PASS and `written` is set).
+//   - in the golden folder, only under `update`: each failing or missing golden (and, with
+//     `accept_warnings`, each WARNING one) is rewritten with the new render, in its format (its
+//     comparison then counts as PASS, `written` is set and `replaced` keeps what it replaced).
 // Every write is atomic (atomic_file.hpp). Nothing else is created or removed.
 //
 // An *orphan* is a .png/.exr file in the golden folder that no check of a scene file (*.toml)
@@ -53,6 +57,7 @@ struct GoldenComparison {
     bool missing = false; // no golden at all for this frame: FAILURE
     CompareResult result; // for a missing golden: verdict failure, reason says so
     bool written = false; // rewritten (or created) by `update`; result is then PASS
+    CompareResult replaced; // when written: the comparison the old golden gave (or missing)
 
     // For the report: display PNGs (sRGB 8-bit) as file bytes; empty when not available.
     std::string new_png;    // the new render
@@ -78,8 +83,11 @@ struct SceneCheck {
     std::vector<GoldenComparison> comparisons;
     Verdict verdict = Verdict::pass;   // worst comparison, or file_error
     std::string error;                 // why the scene could not be rendered (file_error)
+    bool scene_error = false;          // the scene file does not parse (`error` is located)
     std::vector<std::string> warnings; // from parsing and loading (on the scene's first case)
-    double seconds = 0;                // render and compare time (the first case: with loading)
+    double seconds = 0; // parse, load, render and compare (the scene's first case loads it);
+                        // never the process's one-time start-up (run_golden_check loads the
+                        // OpenImageIO module before the first case is timed)
     int width = 0, height = 0;
 };
 
@@ -88,8 +96,11 @@ struct GoldenCheckOptions {
     std::filesystem::path report_dir; // must exist and be writable (the caller creates it)
     int threads = 0;                  // rasterizer threads, 0 = all cores
     bool update = false;              // rewrite failing and missing goldens
+    bool accept_warnings = false;     // with update: WARNING goldens too
     // Called before each scene (index in [0, total)) and once more with index == total.
     std::function<void(std::size_t index, std::size_t total, const std::string& stem)> progress;
+    // Called with each case as soon as it is done (before the next scene starts).
+    std::function<void(const SceneCheck&)> on_case;
 };
 
 struct GoldenCheckRun {
@@ -103,10 +114,28 @@ struct GoldenCheckRun {
 };
 
 // The scene files named by `arguments`: a file as given, a folder as every *.toml directly in
-// it, sorted by name. Throws Error("<arg>: ...") for a path that does not exist or a folder
-// without scenes.
+// it (`recursive`: in it and every folder below it), sorted by path. Throws Error("<arg>:
+// ...") for a path that does not exist or a folder without scenes (saying how many its
+// sub-folders hold, when they do and `recursive` is off).
 std::vector<std::filesystem::path>
-expand_scene_arguments(const std::vector<std::filesystem::path>& arguments);
+expand_scene_arguments(const std::vector<std::filesystem::path>& arguments,
+                       bool recursive = false);
+
+// Throws Error naming both files when two of the scene files would compare the same golden
+// name (two scenes with the same stem in different folders; a scene x.1.toml beside an x.toml
+// that checks frame 1): they would overwrite each other's goldens. A scene that does not parse
+// claims its stem.
+void check_golden_names_are_distinct(const std::vector<std::filesystem::path>& scene_files);
+
+// Makes sure the golden folder is there before a check. An existing folder is used as it is.
+// A missing one is an Error unless `create` (check --update), and then only when its parent
+// folder exists (so a typo deep in --golden does not silently start a second set): the folder
+// is created with its `.brougham-golden` marker, which makes `render -o` refuse to write into
+// it. Returns true when it created the folder.
+bool prepare_golden_folder(const std::filesystem::path& golden_dir, bool create);
+
+// The name of the marker file that marks a golden folder.
+inline constexpr const char* golden_marker_name = ".brougham-golden";
 
 // The tolerances a scene's `[test]` table asks for, on top of the compare defaults.
 CompareThresholds thresholds_for(const GoldenTolerances& test);

@@ -17,6 +17,15 @@
 // the renderer's business, not the comparison's). Any other pairing involving a non-finite
 // value is an infinite difference: that pixel fails and the verdict is FAILURE.
 // Channel sets are compared by name; the same names in another order are matched by name.
+//
+// Tolerances are per channel: every channel but Z (R, G, B, A, AOVs) by the tiers above; a
+// channel named "Z" (planar depth, in world units, of an EXR golden) by its own tolerance,
+// because a depth difference is not a colour difference: a Z value fails when
+//   |new − reference| > z_tolerance + z_relative · |reference|,
+// and then its pixel fails (one pixel counted once, whichever channels fail). Infinities (the
+// background's +inf) must match exactly: an unmatched non-finite Z is an infinite difference
+// and a FAILURE. Z has no warning tier and no part in the colour statistics (mean, RMS, PSNR,
+// max error, hard_fail); its own figures are z_max_error and z_failing_pixels.
 
 #include <cstddef>
 #include <filesystem>
@@ -31,6 +40,8 @@ struct CompareThresholds {
     double fail_percent = 0.02; // FAILURE when more than this % of pixels fail
     double hard_fail = 0.012;   // FAILURE when any channel difference is above this
     double warn = 0.002;        // a channel difference above this makes the pixel warn
+    double z_tolerance = 1e-4;  // Z: absolute tolerance, world units
+    double z_relative = 1e-4;   // Z: plus this fraction of |reference Z|
 };
 
 // The verdict is the exit code of `compare`.
@@ -54,8 +65,14 @@ struct CompareResult {
     double max_error = 0;
     int max_x = 0, max_y = 0;       // the pixel of max_error (row 0 at the top)
     std::string max_channel;        // and its channel's name
-    std::size_t failing_pixels = 0; // some channel differs by more than `fail`
-    std::size_t warning_pixels = 0; // largest difference in (warn, fail]
+    std::size_t failing_pixels = 0; // some channel differs by more than `fail` (or Z fails)
+    std::size_t warning_pixels = 0; // largest difference in (warn, fail], and Z passes
+
+    // The Z channel (see above), when the images have one.
+    bool has_z = false;
+    double z_max_error = 0; // largest |new − reference| of Z; infinite when unmatched
+    int z_max_x = 0, z_max_y = 0;
+    std::size_t z_failing_pixels = 0; // Z beyond its tolerance
 
     std::size_t pixel_count() const { return std::size_t(width) * std::size_t(height); }
     double failing_percent() const {
@@ -80,11 +97,15 @@ std::string to_json(const CompareResult& result, const CompareThresholds& thresh
 struct HeatmapOptions {
     double full_scale = 0.012;         // a difference of this much or more maps to the top colour
     std::string color_map = "inferno"; // any OpenImageIO colour map name
+    // Z (see above) is drawn on its own scale: three times its tolerance maps to the top colour,
+    // as hard_fail is three times fail by default.
+    double z_tolerance = 1e-4, z_relative = 1e-4;
 };
 
 // A display-referred RGB picture of where and how much two same-sized, same-channel images
 // differ: per pixel the largest channel difference d (equal non-finite values count as 0,
-// unmatched ones as full scale), mapped through the colour map at min(d / full_scale, 1).
+// unmatched ones as full scale), mapped through the colour map at min(d / full_scale, 1) (Z
+// at min(|dz| / (3 · its tolerance), 1)).
 // Pixels with d == 0 are exactly black, every other pixel is not (every map colour has a
 // channel ≥ 1/255 once quantized, and black is reserved). Throws Error when the images cannot
 // be compared (size or channels).

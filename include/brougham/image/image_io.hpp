@@ -86,6 +86,11 @@ struct FloatImage {
 // when it cannot (missing, unreadable, corrupt, unknown format).
 FloatImage read_image(const std::filesystem::path& path);
 
+// Loads the OpenImageIO plugin now, as the first EXR write, texture or image read would (and
+// throws that call's Error when it cannot), so a caller that times its work can keep the
+// one-time load out of its figures.
+void load_image_plugin();
+
 // Writes a FloatImage as it is: .png → 8-bit raw round(255·v) (1, 2, 3 or 4 channels); any
 // other extension OpenImageIO writes → float where the format allows, else 8-bit raw.
 // Atomic like every write. Used for heatmaps and for tests that need files of exact values.

@@ -93,10 +93,16 @@ struct SceneObject {
     std::optional<Spin> spin;
 };
 
-// `[test]`: per-scene golden tolerances (unset: the compare defaults).
+// The file format of a scene's golden: what `check` writes for a missing one.
+enum class GoldenFormat { png, exr };
+
+// `[test]`: per-scene golden tolerances (unset: the compare defaults), the frames checked and
+// the golden's format.
 struct GoldenTolerances {
     std::optional<double> fail, fail_percent, hard_fail, warn;
+    std::optional<double> z_tolerance, z_relative; // an EXR golden's Z channel
     std::vector<int> frames;
+    GoldenFormat format = GoldenFormat::png;
 };
 
 struct Scene {
