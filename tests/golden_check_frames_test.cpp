@@ -90,8 +90,8 @@ struct FramesFixture {
 
 TEST(CheckFrames, EachListedFrameIsTheSequenceRenderersFrameByteForByte) {
     FramesFixture f;
-    ASSERT_EQ(f.made.exit_code, 0) << f.made.out << f.made.err;
-    EXPECT_EQ(count_lines_starting(f.made.out, "wrote "), 3) << f.made.out;
+    ASSERT_EQ(f.made.exit_code, 0) << f.made.err;
+    EXPECT_EQ(count_lines_starting(f.made.err, "wrote "), 3) << f.made.err;
     EXPECT_FALSE(fs::exists(f.golden / "anim.png")) << "a framed scene has no <stem> golden";
 
     const fs::path sequence = f.dir.path / "sequence";
@@ -116,28 +116,28 @@ TEST(CheckFrames, EachListedFrameIsTheSequenceRenderersFrameByteForByte) {
                   .exit_code,
               0);
     const ProcessResult run = run_brougham(f.dir, "check " + f.args());
-    EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
-    EXPECT_EQ(count_lines_starting(run.out, "PASS  anim.0: identical to "), 1) << run.out;
-    EXPECT_EQ(count_lines_starting(run.out, "PASS  anim.5: identical to "), 2) << run.out;
-    EXPECT_EQ(count_lines_starting(run.out, "PASS  anim.11: identical to "), 1) << run.out;
-    EXPECT_NE(run.out.find("check: 1 scene (3 cases): 3 PASS;"), std::string::npos) << run.out;
-    EXPECT_EQ(count_lines_starting(run.out, "orphan: "), 0) << run.out;
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(count_lines_starting(run.err, "PASS  anim.0: identical to "), 1) << run.err;
+    EXPECT_EQ(count_lines_starting(run.err, "PASS  anim.5: identical to "), 2) << run.err;
+    EXPECT_EQ(count_lines_starting(run.err, "PASS  anim.11: identical to "), 1) << run.err;
+    EXPECT_NE(run.err.find("check: 1 scene (3 cases): 3 PASS;"), std::string::npos) << run.err;
+    EXPECT_EQ(count_lines_starting(run.err, "orphan: "), 0) << run.err;
 }
 
 TEST(CheckFrames, AWrongGoldenForOneFrameFailsNamingThatFrame) {
     FramesFixture f;
-    ASSERT_EQ(f.made.exit_code, 0) << f.made.out << f.made.err;
+    ASSERT_EQ(f.made.exit_code, 0) << f.made.err;
     const std::string right = read_file(f.frame_golden(5));
     fs::copy_file(f.frame_golden(0), f.frame_golden(5), fs::copy_options::overwrite_existing);
 
     const ProcessResult run = run_brougham(f.dir, "check " + f.args());
-    EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
-    EXPECT_EQ(count_lines_starting(run.out, "FAILURE  anim.5: " + f.frame_golden(5).string()), 1)
-        << run.out;
-    EXPECT_EQ(count_lines_starting(run.out, "PASS  anim.0: identical"), 1) << run.out;
-    EXPECT_EQ(count_lines_starting(run.out, "PASS  anim.11: identical"), 1) << run.out;
-    EXPECT_NE(run.out.find("check: 1 scene (3 cases): 2 PASS, 1 FAILURE;"), std::string::npos)
-        << run.out;
+    EXPECT_EQ(run.exit_code, 2) << run.err;
+    EXPECT_EQ(count_lines_starting(run.err, "FAILURE  anim.5: " + f.frame_golden(5).string()), 1)
+        << run.err;
+    EXPECT_EQ(count_lines_starting(run.err, "PASS  anim.0: identical"), 1) << run.err;
+    EXPECT_EQ(count_lines_starting(run.err, "PASS  anim.11: identical"), 1) << run.err;
+    EXPECT_NE(run.err.find("check: 1 scene (3 cases): 2 PASS, 1 FAILURE;"), std::string::npos)
+        << run.err;
     EXPECT_TRUE(read_file(f.report / "anim.5.new.png") == right) << "the new image is frame 5";
     EXPECT_TRUE(fs::exists(f.report / "anim.5.diff.png"));
     for (const char* passing : {"anim.0.new.png", "anim.11.new.png", "anim.new.png"})
@@ -161,9 +161,9 @@ TEST(CheckFrames, AWrongGoldenForOneFrameFailsNamingThatFrame) {
 
     // --update rewrites that frame's golden only.
     const ProcessResult update = run_brougham(f.dir, "check " + f.args() + " --update");
-    EXPECT_EQ(update.exit_code, 0) << update.out;
-    EXPECT_EQ(count_lines_starting(update.out, "wrote "), 1) << update.out;
-    EXPECT_EQ(count_lines_starting(update.out, "wrote " + f.frame_golden(5).string()), 1);
+    EXPECT_EQ(update.exit_code, 0) << update.err;
+    EXPECT_EQ(count_lines_starting(update.err, "wrote "), 1) << update.err;
+    EXPECT_EQ(count_lines_starting(update.err, "wrote " + f.frame_golden(5).string()), 1);
     EXPECT_TRUE(read_file(f.frame_golden(5)) == right);
 }
 
@@ -180,20 +180,20 @@ TEST(CheckFrames, BadFrameListsAreLocatedErrorsNamingTheSceneAndKey) {
     ProcessResult run =
         check(animated_scene("[animation]\nfps = 12\nframes = 12\n", "[test]\nframes = [0, 12]\n"));
     EXPECT_EQ(run.exit_code, 4);
-    EXPECT_EQ(count_lines_starting(run.out, "FILE ERROR  anim: " + scene.string() +
+    EXPECT_EQ(count_lines_starting(run.err, "FILE ERROR  anim: " + scene.string() +
                                                 ":5:14: test.frames: frame 12 is outside the "
                                                 "animation (0 to 11)"),
               1)
-        << run.out;
+        << run.err;
 
     run = check(animated_scene("", "[test]\nframes = [0]\n"));
     EXPECT_EQ(run.exit_code, 4);
-    EXPECT_EQ(count_lines_starting(run.out, "FILE ERROR  anim: " + scene.string() +
+    EXPECT_EQ(count_lines_starting(run.err, "FILE ERROR  anim: " + scene.string() +
                                                 ":2:10: test.frames: the scene has no [animation] "
                                                 "table (a still scene is checked at frame 0; "
                                                 "leave out frames)"),
               1)
-        << run.out;
+        << run.err;
     const std::string junit = read_file(dir.path / "report" / "junit.xml");
     EXPECT_NE(junit.find("name=\"anim\""), std::string::npos) << "one case, named after the stem";
     EXPECT_NE(junit.find("<error type=\"FILE ERROR\""), std::string::npos) << junit;

@@ -57,7 +57,7 @@ struct CheckFixture {
             const ProcessResult made =
                 run_brougham(dir, "check " + quoted(scenes) + " --golden " + quoted(golden) +
                                       " --update --report " + quoted(dir.path / "setup-report"));
-            EXPECT_EQ(made.exit_code, 0) << made.out << made.err;
+            EXPECT_EQ(made.exit_code, 0) << made.err;
         }
         for (const std::string& stem : stems)
             if (!fs::exists(scenes / (stem + ".toml"))) write_scene(scenes / (stem + ".toml"));
@@ -81,9 +81,9 @@ TEST(CheckCommand, AChangedSceneFailsAndLeavesTheNewImageADiffAndAReportNamingIt
     CheckFixture f({}, {"kept", "recoloured"});
     write_scene(f.scenes / "recoloured.toml", true);
     const ProcessResult run = run_brougham(f.dir, "check " + f.args());
-    EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
-    EXPECT_NE(run.out.find("FAILURE  recoloured:"), std::string::npos) << run.out;
-    EXPECT_NE(run.out.find("PASS  kept: identical"), std::string::npos) << run.out;
+    EXPECT_EQ(run.exit_code, 2) << run.err;
+    EXPECT_NE(run.err.find("FAILURE  recoloured:"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("PASS  kept: identical"), std::string::npos) << run.err;
     EXPECT_TRUE(fs::exists(f.report / "recoloured.new.png"));
     EXPECT_TRUE(fs::exists(f.report / "recoloured.diff.png"));
     EXPECT_FALSE(fs::exists(f.report / "kept.new.png")) << "passing scenes leave nothing";
@@ -115,12 +115,12 @@ TEST(CheckCommand, AnExrGoldenIsComparedToo) {
                                                 quoted(f.golden / "kept.exr"));
     ASSERT_EQ(run.exit_code, 0) << run.err;
     run = run_brougham(f.dir, "check " + f.args());
-    EXPECT_EQ(run.exit_code, 0) << run.out;
-    EXPECT_EQ(count_lines_starting(run.out, "PASS  kept: identical"), 2) << run.out;
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(count_lines_starting(run.err, "PASS  kept: identical"), 2) << run.err;
     write_scene(f.scenes / "kept.toml", true);
     run = run_brougham(f.dir, "check " + f.args());
-    EXPECT_EQ(run.exit_code, 2) << run.out;
-    EXPECT_EQ(count_lines_starting(run.out, "FAILURE  kept:"), 2) << run.out;
+    EXPECT_EQ(run.exit_code, 2) << run.err;
+    EXPECT_EQ(count_lines_starting(run.err, "FAILURE  kept:"), 2) << run.err;
     for (const char* left : {"kept.new.png", "kept.diff.png", "kept.new.exr", "kept.exr-diff.png"})
         EXPECT_TRUE(fs::exists(f.report / left)) << left;
     EXPECT_EQ(read_image(f.report / "kept.new.exr").find_channel("Z") >= 0, true);
@@ -130,7 +130,7 @@ TEST(CheckCommand, AMissingGoldenIsAFailure) {
     CheckFixture f({"fresh"}, {});
     const ProcessResult run = run_brougham(f.dir, "check " + f.args());
     EXPECT_EQ(run.exit_code, 2);
-    EXPECT_NE(run.out.find("no golden"), std::string::npos) << run.out;
+    EXPECT_NE(run.err.find("no golden"), std::string::npos) << run.err;
     EXPECT_TRUE(fs::exists(f.report / "fresh.new.png"));
 }
 
@@ -138,7 +138,8 @@ TEST(CheckCommand, UpdateIsRefusedUnderCiAndWritesNothing) {
     CheckFixture f({"fresh"}, {"kept", "recoloured"});
     write_scene(f.scenes / "recoloured.toml", true);
     const auto before = folder_listing(f.golden);
-    const ProcessResult run = run_brougham(f.dir, "check " + f.args() + " --update", "CI=true");
+    const ProcessResult run =
+        run_brougham(f.dir, "check " + f.args() + " --update", clean_environment + " CI=true");
     EXPECT_EQ(run.exit_code, 64);
     EXPECT_EQ(count_lines_starting(run.err, "brougham: error: --update refused"), 1) << run.err;
     EXPECT_EQ(run.out, "");
@@ -146,7 +147,9 @@ TEST(CheckCommand, UpdateIsRefusedUnderCiAndWritesNothing) {
     EXPECT_FALSE(fs::exists(f.report)) << "not even the report is written";
 
     // An empty CI is not CI.
-    EXPECT_EQ(run_brougham(f.dir, "check " + f.args() + " --update", "CI=").exit_code, 0);
+    EXPECT_EQ(run_brougham(f.dir, "check " + f.args() + " --update", clean_environment + " CI=")
+                  .exit_code,
+              0);
 }
 
 TEST(CheckCommand, UpdateRewritesOnlyFailingAndNewGoldensOneLineEach) {
@@ -157,17 +160,17 @@ TEST(CheckCommand, UpdateRewritesOnlyFailingAndNewGoldensOneLineEach) {
     const std::string recoloured_before = read_file(f.golden / "recoloured.png");
 
     const ProcessResult run = run_brougham(f.dir, "check " + f.args() + " --update");
-    EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
-    EXPECT_EQ(count_lines_starting(run.out, "wrote "), 2) << run.out;
-    EXPECT_EQ(count_lines_starting(run.out, "wrote " + (f.golden / "fresh.png").string()), 1);
-    EXPECT_EQ(count_lines_starting(run.out, "wrote " + (f.golden / "recoloured.png").string()), 1);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(count_lines_starting(run.err, "wrote "), 2) << run.err;
+    EXPECT_EQ(count_lines_starting(run.err, "wrote " + (f.golden / "fresh.png").string()), 1);
+    EXPECT_EQ(count_lines_starting(run.err, "wrote " + (f.golden / "recoloured.png").string()), 1);
     EXPECT_EQ(read_file(f.golden / "kept.png"), kept_before);
     EXPECT_EQ(fs::last_write_time(f.golden / "kept.png"), kept_time) << "kept.png was rewritten";
     EXPECT_NE(read_file(f.golden / "recoloured.png"), recoloured_before);
 
     const ProcessResult again = run_brougham(f.dir, "check " + f.args());
-    EXPECT_EQ(again.exit_code, 0) << again.out;
-    EXPECT_EQ(count_lines_starting(again.out, "wrote "), 0);
+    EXPECT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_EQ(count_lines_starting(again.err, "wrote "), 0);
 }
 
 TEST(CheckCommand, OrphanGoldensAreListedWithoutChangingTheVerdict) {
@@ -176,13 +179,13 @@ TEST(CheckCommand, OrphanGoldensAreListedWithoutChangingTheVerdict) {
     // `kept` has no [test] frames: a frame golden of it would never be compared.
     fs::copy_file(f.golden / "kept.png", f.golden / "kept.3.png");
     const ProcessResult run = run_brougham(f.dir, "check " + f.args());
-    EXPECT_EQ(run.exit_code, 0) << run.out;
-    EXPECT_EQ(count_lines_starting(run.out, "orphan: "), 2) << run.out;
-    EXPECT_NE(run.out.find("orphan: " + (f.golden / "retired.png").string() +
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(count_lines_starting(run.err, "orphan: "), 2) << run.err;
+    EXPECT_NE(run.err.find("orphan: " + (f.golden / "retired.png").string() +
                            " (no scene beside the checked scenes compares a golden of that name)"),
               std::string::npos)
-        << run.out;
-    EXPECT_NE(run.out.find("orphan: " + (f.golden / "kept.3.png").string()), std::string::npos);
+        << run.err;
+    EXPECT_NE(run.err.find("orphan: " + (f.golden / "kept.3.png").string()), std::string::npos);
     EXPECT_NE(read_file(f.report / "index.html").find("retired.png"), std::string::npos);
     EXPECT_NE(read_file(f.report / "junit.xml").find("retired.png"), std::string::npos);
 }
@@ -195,7 +198,7 @@ TEST(CheckCommand, BadFoldersGiveOneLineAndTheDocumentedExitCode) {
                                 quoted(f.dir.path / "nope") + " --report " + quoted(f.report));
     EXPECT_EQ(run.exit_code, 4);
     EXPECT_EQ(run.err, "brougham: error: " + (f.dir.path / "nope").string() +
-                           ": the golden folder does not exist\n");
+                           ": the golden folder does not exist (check --update creates it)\n");
     EXPECT_FALSE(fs::exists(f.report));
     // A report folder that cannot be written (a file is in the way): 4, goldens untouched.
     write_file(f.dir.path / "blocker", "x");

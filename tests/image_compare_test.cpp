@@ -195,7 +195,7 @@ TEST(CompareNonFinite, ExrPairsWithInfiniteDepthAreEqual) {
 }
 
 TEST(CompareNonFinite, SameInfinityAndNaNAreEqualOthersFail) {
-    FloatImage a = ramp(10, 10, {"Z"}), b = a;
+    FloatImage a = ramp(10, 10, {"Y"}), b = a;
     value(a, 1, 1, 0) = value(b, 1, 1, 0) = inf;
     value(a, 2, 2, 0) = value(b, 2, 2, 0) = -inf;
     value(a, 3, 3, 0) = value(b, 3, 3, 0) = quiet_nan;
@@ -216,6 +216,63 @@ TEST(CompareNonFinite, SameInfinityAndNaNAreEqualOthersFail) {
     r = compare_images(a, d);
     EXPECT_EQ(r.verdict, Verdict::failure);
     EXPECT_EQ(r.max_x, 3);
+}
+
+// Z (an EXR's planar depth) has its own tolerance, |dz| > z_tolerance + z_relative·|z|, and no
+// part in the colour statistics; its infinities must match exactly (image_compare.hpp).
+TEST(CompareDepth, ZIsComparedByItsOwnAbsoluteAndRelativeTolerance) {
+    FloatImage a = ramp(10, 10, {"R", "G", "B", "A", "Z"});
+    for (std::size_t p = 0; p < a.pixel_count(); ++p) a.values[p * 5 + 4] = 10.0f; // depth 10
+    value(a, 9, 9, 4) = inf;                                                       // background
+    // Depth changes of 0.0009 and 0.0015, both far above the colour thresholds: with the
+    // default tolerance of 1e-4 + 1e-4·10 = 1.1e-3 the first passes, the second fails.
+    FloatImage b = a;
+    value(b, 2, 3, 4) = 10.0015f;
+    value(b, 4, 4, 4) = 10.0009f;
+    CompareResult r = compare_images(b, a);
+    EXPECT_TRUE(r.has_z);
+    EXPECT_EQ(r.z_failing_pixels, 1u);
+    EXPECT_EQ(r.failing_pixels, 1u);
+    EXPECT_EQ(r.max_error, 0.0) << "Z is not a colour difference";
+    EXPECT_NEAR(r.z_max_error, 0.0015, 1e-6);
+    EXPECT_EQ(r.z_max_x, 2);
+    EXPECT_EQ(r.z_max_y, 3);
+    EXPECT_EQ(r.verdict, Verdict::failure); // 1 pixel of 100 is more than 0.02 %
+    // With a looser absolute tolerance both pass; the image is not identical, but PASS.
+    CompareThresholds loose;
+    loose.z_tolerance = 0.01;
+    r = compare_images(b, a, loose);
+    EXPECT_EQ(r.z_failing_pixels, 0u);
+    EXPECT_EQ(r.verdict, Verdict::pass);
+    EXPECT_FALSE(r.identical);
+    // A relative tolerance scales with the depth.
+    CompareThresholds relative;
+    relative.z_tolerance = 0;
+    relative.z_relative = 2e-4; // 2e-3 at depth 10
+    EXPECT_EQ(compare_images(b, a, relative).z_failing_pixels, 0u);
+    // +inf against a number: an infinite difference, FAILURE, whatever the tolerance.
+    FloatImage c = a;
+    value(c, 9, 9, 4) = 50.0f;
+    r = compare_images(c, a, loose);
+    EXPECT_EQ(r.verdict, Verdict::failure);
+    EXPECT_TRUE(std::isinf(r.z_max_error));
+    EXPECT_EQ(r.z_max_x, 9);
+    // The same infinity on both sides is equal.
+    EXPECT_TRUE(compare_images(a, a).identical);
+}
+
+TEST(CompareDepth, APixelFailingInColourAndZCountsOnce) {
+    FloatImage a = ramp(100, 100, {"R", "Z"});
+    FloatImage b = a;
+    value(b, 5, 5, 0) += 0.003f; // colour warns
+    value(b, 5, 5, 1) += 0.5f;   // and Z fails: the pixel fails, and no longer warns
+    value(b, 6, 5, 0) += 0.005f; // colour fails
+    value(b, 6, 5, 1) += 0.5f;   // and Z fails: still one failing pixel
+    const CompareResult r = compare_images(b, a);
+    EXPECT_EQ(r.z_failing_pixels, 2u);
+    EXPECT_EQ(r.failing_pixels, 2u);
+    EXPECT_EQ(r.warning_pixels, 0u);
+    EXPECT_EQ(r.verdict, Verdict::warning); // 2 of 10 000 is not more than 0.02 %
 }
 
 TEST(CompareThresholdsTest, CustomThresholdsChangeTheVerdict) {

@@ -148,7 +148,44 @@ TEST(QuatCommand, TextShowsSixDecimalsBasisAndAxisAngle) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("0.707107"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("x -> (0.000000, 1.000000, 0.000000)"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("angle 90.000000 degrees"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("axis (0.000000, 0.000000, 1.000000), angle 90 degrees"),
+              std::string::npos)
+        << r.out;
+}
+
+// Angles print rounded to what a float rotation carries, so float noise never reads as a
+// result: 540° is half a turn (180, not 179.999939), 720° none at all (0, not 0.000010, with
+// the identity's +x axis); the quaternion keeps its sign, which shows the double cover (360°
+// is w = −1).
+TEST(QuatCommand, AnglesAreRoundedAndTheQuaternionKeepsItsSign) {
+    const struct {
+        const char* args;
+        const char* axis_angle;
+        const char* quaternion;
+    } cases[] = {
+        {"--axis 0,1,0 --angle 540",
+         "axis/angle: axis (0.000000, -1.000000, 0.000000), angle 180 degrees",
+         "(0.000000, 0.000000, -1.000000, 0.000000)"},
+        {"--axis 0,1,0 --angle 720",
+         "axis/angle: axis (1.000000, 0.000000, 0.000000), angle 0 degrees",
+         "(1.000000, 0.000000, "},
+        {"--axis 0,1,0 --angle 360", "), angle 0 degrees\n", "(-1.000000, 0.000000, "},
+        {"--axis 1,1,1 --angle 120", "), angle 120 degrees\n", "(0.500000, 0.500000, "},
+        {"--axis 1,0,0 --angle 33.333", "), angle 33.333 degrees\n", "(0.957990, "},
+    };
+    for (const auto& c : cases) {
+        const CommandRun r = run_quat(c.args);
+        ASSERT_EQ(r.exit_code, 0) << c.args << ": " << r.err;
+        EXPECT_NE(r.out.find(c.axis_angle), std::string::npos) << c.args << "\n" << r.out;
+        EXPECT_NE(r.out.find("unit quaternion (w, x, y, z): " + std::string(c.quaternion)),
+                  std::string::npos)
+            << c.args << "\n"
+            << r.out;
+    }
+    const std::vector<double> angle =
+        json_numbers(run_quat("--axis 0,1,0 --angle 540 --json").out, "angle_deg");
+    ASSERT_EQ(angle.size(), 1u);
+    EXPECT_EQ(angle[0], 180.0);
 }
 
 TEST(QuatCommand, TutorialMarksExactlyTheTwoWrongEntries) {
@@ -189,7 +226,7 @@ TEST(QuatCommand, BadInputIsAnErrorNamingTheOption) {
     };
     for (const auto& c : cases) {
         const CommandRun r = run_quat(c.args);
-        EXPECT_EQ(r.exit_code, 1) << c.args;
+        EXPECT_EQ(r.exit_code, 64) << c.args; // the argument is what is wrong: a usage error
         EXPECT_EQ(r.err.rfind(c.message, 0), 0u) << c.args << ": " << r.err;
         EXPECT_EQ(r.out, "") << c.args;
     }
@@ -199,6 +236,20 @@ TEST(QuatCommand, UsageErrorsExit64) {
     for (const char* args : {"", "--axis 1,0,0", "--angle 30",
                              "--axis 1,0,0 --angle 3 --quaternion 1,0,0,0", "--bogus"})
         EXPECT_EQ(run_quat(args).exit_code, 64) << args;
+}
+
+TEST(QuatCommand, QuietSilencesTheWarningAndVerboseSaysHowTheInputWasRead) {
+    const CommandRun warned = run_quat("--quaternion 2,0,0,0");
+    EXPECT_EQ(warned.exit_code, 0);
+    EXPECT_EQ(warned.err, "brougham: warning: --quaternion: |q| = 2.000000, normalized\n");
+    const CommandRun quiet = run_quat("--quaternion 2,0,0,0 -q");
+    EXPECT_EQ(quiet.exit_code, 0);
+    EXPECT_EQ(quiet.err, "");
+    EXPECT_EQ(quiet.out, warned.out);
+    const CommandRun verbose = run_quat("--euler 10,20,30 -v");
+    EXPECT_EQ(verbose.exit_code, 0);
+    EXPECT_EQ(verbose.err, "quat: Euler angles x 10, y 20, z 30 degrees about the world axes, in "
+                           "the order given\n");
 }
 
 } // namespace

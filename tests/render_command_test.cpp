@@ -84,24 +84,41 @@ TEST(RenderCommand, BadArgumentsAreErrorsThatWriteNothing) {
         int exit_code;
     };
     const Case cases[] = {
-        {"render spin.toml -o one.png", "-o one.png: 5 frames need a frame-number pattern", 1},
-        {"render spin.toml --frames 0:9 -o f_%d.png", "--frames 0:9: the scene has 5 frames", 1},
-        {"render spin.toml --shard 2/2 -o f_%d.png", "--shard 2/2: needs 0 <= i < n", 1},
+        // Usage errors (64): the arguments themselves are wrong.
+        {"render spin.toml -o one.png",
+         "-o one.png: 5 frames need a frame number in the name, e.g. -o one_%04d.png (or a run "
+         "of #: four # are four digits)",
+         64},
+        {"render spin.toml --frames 0:9 -o f_%d.png", "--frames 0:9: the scene has 5 frames", 64},
+        {"render spin.toml --frames 3:x -o f_%d.png", "--frames 3:x: expected A:B", 64},
+        {"render spin.toml --shard 2/2 -o f_%d.png", "--shard 2/2: needs 0 <= i < n", 64},
+        {"render spin.toml --shard 1 -o f_%d.png", "--shard 1: expected i/n, e.g. 0/4", 64},
+        {"render spin.toml -o f_%d.gif",
+         "-o f_%d.gif: unknown image format (use .png, .exr, .tif, .hdr, .jpg, .bmp, .tga or "
+         ".ppm)",
+         64},
+        {"render spin.toml -o f_%d_%d.png", "-o f_%d_%d.png: more than one frame-number field", 64},
+        {"render spin.toml -o f_%d_##.png", "-o f_%d_##.png: more than one frame-number field", 64},
+        {"render spin.toml -o f_%s.png", "-o f_%s.png: only %d, %Nd or %0Nd (or a run of #)", 64},
+        {"render spin.toml --width 0", "--width: must be an integer from 1 to 16384 (got '0')", 64},
+        {"render spin.toml --view sideways",
+         "--view: unknown view 'sideways' (known: shaded, depth, normals, overdraw, "
+         "overdraw-heat, uv, barycentric, wireframe, tiles)",
+         64},
+        {"render", "render: SCENE is required (see brougham render --help)", 64},
+        // Bad input (1): the files.
         {"render spin.toml -o missing/f_%d.png", "the folder 'missing' does not exist", 1},
-        {"render spin.toml -o f_%d.gif", "unknown image format", 1},
         {"render scene.png -o scene.png --frames 0", "refusing to overwrite the scene file", 1},
         {"render nope.toml", "nope.toml", 1},
-        {"render spin.toml --width 0", "", 64},
-        {"render spin.toml --view sideways", "", 64},
-        {"render", "", 64},
     };
     for (const Case& c : cases) {
         const ProcessResult run = run_brougham(dir, c.arguments);
         EXPECT_EQ(run.exit_code, c.exit_code) << c.arguments << "\n" << run.err;
         EXPECT_NE(run.err.find(c.message), std::string::npos) << c.arguments << "\n" << run.err;
-        if (c.exit_code == 1) {
-            EXPECT_EQ(run.err.rfind("brougham: error: ", 0), 0u) << run.err;
-        }
+        // One line, with the prefix.
+        EXPECT_EQ(run.err.rfind("brougham: error: ", 0), 0u) << run.err;
+        EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+        EXPECT_EQ(run.out, "") << c.arguments;
     }
     // Nothing but the two scenes in the folder, unchanged.
     EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), {}), 2);
@@ -135,9 +152,12 @@ TEST(RenderCommand, UndefinedUsemtlWarnsWithItsLineAndIsAnErrorUnderStrict) {
     const std::string where = "m.obj:6: usemtl 'nope': "; // the path as the scene gives it
     const ProcessResult run = run_brougham(dir, "render m.toml -o out.png");
     EXPECT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_EQ(run.err, "brougham: warning: " + where +
-                           "no such material (no MTL file was read); its faces are drawn as a "
-                           "magenta/black checker\n");
+    EXPECT_EQ(run.err.substr(0, run.err.find("render: ")),
+              "brougham: warning: " + where +
+                  "no such material (no MTL file was read); its faces are drawn as a "
+                  "magenta/black checker\n");
+    EXPECT_EQ(count_lines_starting(run.err, "render: 1 frame written to out.png in "), 1)
+        << run.err;
     EXPECT_TRUE(fs::exists(dir.path / "out.png"));
 
     fs::remove(dir.path / "out.png");

@@ -53,8 +53,8 @@ std::string fixed(float v) {
     return buffer;
 }
 
-// `v` rounded to `decimals` places, without trailing zeros and without "-0": 540° of turn
-// computed in float is 179.99998°, and reads "180".
+// `v` rounded to `decimals` places, without trailing zeros and without "-0": half a turn
+// computed in float is 179.99994°, and reads "180".
 std::string rounded(double v, int decimals) {
     char buffer[48];
     std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
@@ -66,9 +66,11 @@ std::string rounded(double v, int decimals) {
     return text == "-0" ? "0" : text;
 }
 
-// A printed angle: degrees to 4 decimals, the precision a float rotation carries (about 1e-7
-// of a turn), so the noise of the float arithmetic is not printed as if it meant something.
-constexpr int angle_decimals = 4;
+// A printed angle: degrees to 3 decimals. A float rotation carries about 7 significant digits
+// (540° becomes 9.424778 rad, and its half-angle's cosine 4.9e-7 instead of 0), so an angle is
+// good to about 1e-4 degrees; the last digits are noise and are not printed as if they meant
+// something.
+constexpr int angle_decimals = 3;
 
 // The axis/angle to print: the angle rounded; when it rounds to 0 the axis means nothing and
 // is +x, as Quaternion::axis() gives for the identity.
@@ -99,8 +101,7 @@ std::vector<float> parse_numbers(const std::string& option, const std::string& t
         const char* end = field.data() + field.size();
         const auto [ptr, ec] = std::from_chars(field.data(), end, value);
         if (field.empty() || ec != std::errc() || ptr != end)
-            throw UsageError(option + ": '" + field + "' is not a number (expected " + shape +
-                             ")");
+            throw UsageError(option + ": '" + field + "' is not a number (expected " + shape + ")");
         if (!std::isfinite(value) || !std::isfinite(static_cast<float>(value)))
             throw UsageError(option + ": '" + field + "' is not a finite number");
         values.push_back(static_cast<float>(value));
@@ -122,7 +123,7 @@ Quaternion input_rotation(const QuatOptions& o, Console& console) {
         if (a[0] == 0 && a[1] == 0 && a[2] == 0)
             throw UsageError("--axis: the zero vector has no direction");
         console.detail("quat: axis (" + fixed(a[0]) + ", " + fixed(a[1]) + ", " + fixed(a[2]) +
-                       ") normalized, angle " + rounded(degrees, 4) + " degrees");
+                       ") normalized, angle " + rounded(degrees, angle_decimals) + " degrees");
         return Quaternion::from_axis_angle({a[0], a[1], a[2]}, degrees / degrees_per_radian);
     }
     if (!o.quaternion.empty()) {
@@ -141,8 +142,9 @@ Quaternion input_rotation(const QuatOptions& o, Console& console) {
         return unit;
     }
     const std::vector<float> e = parse_numbers("--euler", o.euler, 3, "x,y,z in degrees");
-    console.detail("quat: Euler angles x " + rounded(e[0], 4) + ", y " + rounded(e[1], 4) +
-                   ", z " + rounded(e[2], 4) + " degrees about the world axes, in the order given");
+    console.detail("quat: Euler angles x " + rounded(e[0], angle_decimals) + ", y " +
+                   rounded(e[1], angle_decimals) + ", z " + rounded(e[2], angle_decimals) +
+                   " degrees about the world axes, in the order given");
     return quaternion_from_euler(glm::vec3(e[0], e[1], e[2]) / degrees_per_radian, o.order);
 }
 
@@ -166,7 +168,6 @@ float orthogonality_error(const glm::mat3& m) {
         }
     return std::sqrt(sum);
 }
-
 
 // The float as the double its shortest round-trip decimal names, so the JSON prints that
 // decimal ("0.5", "0.7071068"), which reads back as the same float; -0 prints as 0.

@@ -34,7 +34,7 @@ namespace {
 
 struct RenderOptions {
     std::filesystem::path scene;
-    std::string output; // empty: the default name; "-": stdout
+    std::string output;        // empty: the default name; "-": stdout
     int width = 0, height = 0; // 0: the scene's
     int threads = 0;
     View view = View::shaded;
@@ -49,9 +49,9 @@ struct RenderOptions {
 };
 
 constexpr const char* render_footer = R"(Output names:
-  Without -o a still scene writes <scene-stem>.png and an animated scene (one with
-  [animation]) writes each frame as <scene-stem>.####.png (spin.0000.png, ...), in the
-  current folder. -o names the file; its extension picks the format (.png, .exr, .tif,
+  Without -o a scene of one frame writes <scene-stem>.png and an animation of several
+  frames writes each frame it renders as <scene-stem>.####.png (spin.0000.png, ...), in
+  the current folder. -o names the file; its extension picks the format (.png, .exr, .tif,
   .hdr, .jpg, .bmp, .tga, .ppm), and -o - writes a PNG to stdout. For frames, -o holds one
   frame-number field, %04d or a run of # (four # are four zero-padded digits), filled in
   for every frame, a single one included; %% is a literal %.
@@ -137,10 +137,10 @@ extern "C" void on_interrupt(int) {
 
 // Which frames a render draws and where each goes.
 struct FramePlan {
-    std::vector<int> frames;  // in order
-    FrameRange range;         // the frames asked for (before the shard)
-    std::string pattern;      // -o, or the default name; a frame-number field or a plain name
-    bool to_stdout = false;   // -o -
+    std::vector<int> frames; // in order
+    FrameRange range;        // the frames asked for (before the shard)
+    std::string pattern;     // -o, or the default name; a frame-number field or a plain name
+    bool to_stdout = false;  // -o -
 
     std::filesystem::path output_of(int frame) const {
         return to_stdout ? std::filesystem::path("-") : frame_path(pattern, frame);
@@ -152,20 +152,20 @@ struct FramePlan {
     }
 };
 
-// The default output name: <stem>.png for a still scene, <stem>.####.png for an animated one
-// (every frame, whatever the range, carries its number).
+// The default output name: <stem>.png for a scene of one frame, <stem>.####.png for an
+// animation of several (each frame, whatever the range, carries its number, so a render of one
+// frame and of all of them name it alike).
 std::string default_output(const RenderOptions& options, const Scene& scene) {
     const std::string stem = options.scene.stem().string();
-    return scene.animation ? stem + ".####.png" : stem + ".png";
+    return frame_count(scene) > 1 ? stem + ".####.png" : stem + ".png";
 }
 
 FramePlan plan_frames(const RenderOptions& options, const Scene& scene) {
     FramePlan plan;
     Shard shard;
     try {
-        plan.range = options.frames.empty()
-                         ? FrameRange{0, frame_count(scene) - 1}
-                         : parse_frame_range(options.frames, frame_count(scene));
+        plan.range = options.frames.empty() ? FrameRange{0, frame_count(scene) - 1}
+                                            : parse_frame_range(options.frames, frame_count(scene));
         if (!options.shard.empty()) shard = parse_shard(options.shard);
     } catch (const Error& e) {
         throw UsageError(e.what());
@@ -226,7 +226,6 @@ struct FramesWritten {
     std::size_t done = 0, skipped = 0; // done includes the skipped ones
     WriteSummary written;
 };
-
 
 // Draws, resolves and writes each planned frame with one renderer, stopping after the frame
 // being written when SIGINT arrives; phase times accumulate into `ms`. Says what it does on
@@ -374,7 +373,7 @@ Subcommand add_render_command(CLI::App& app) {
     sub->add_option("SCENE", options->scene, "Scene file (TOML)")->required();
     sub->add_option("-o,--output", options->output,
                     "Output image, its extension the format; - for a PNG on stdout (default: "
-                    "<scene-stem>.png, <scene-stem>.####.png for an animated scene)")
+                    "<scene-stem>.png, <scene-stem>.####.png for an animation)")
         ->type_name("FILE");
     add_size_options(sub, options->width, options->height);
     add_threads_option(sub, options->threads);

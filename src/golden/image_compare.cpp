@@ -129,7 +129,8 @@ CompareResult compare_images(const FloatImage& new_image, const FloatImage& refe
                 const double d = std::isfinite(za) && std::isfinite(zb)
                                      ? std::abs(double(za) - double(zb))
                                      : infinity;
-                if (d > thresholds.z_tolerance + thresholds.z_relative * std::abs(double(zb))) {
+                if (std::isinf(d) ||
+                    d > thresholds.z_tolerance + thresholds.z_relative * std::abs(double(zb))) {
                     z_fails[p] = true;
                     ++result.z_failing_pixels;
                 }

@@ -69,11 +69,17 @@ inline std::string quoted(const std::filesystem::path& p) {
     return "'" + p.string() + "'";
 }
 
+// The environment a test runs brougham in by default: none of the variables that say "this is a
+// CI server" (golden/ci_environment.hpp), so a test does not inherit the CI run's CI=true
+// (which `check --update` refuses), nor BROUGHAM_THREADS.
+inline const std::string clean_environment =
+    "env -u CI -u GITHUB_ACTIONS -u GITLAB_CI -u BUILDKITE -u JENKINS_URL -u BROUGHAM_THREADS";
+
 // Runs `brougham <arguments>` with the working directory `dir`, capturing stdout and stderr.
-// `environment` prefixes the command: by default CI is unset, so a test does not inherit the
-// CI run's CI=true (which `check --update` refuses); pass e.g. "CI=true" to set it.
+// `environment` prefixes the command (by default clean_environment); pass e.g.
+// clean_environment + " CI=true" to set a variable.
 inline ProcessResult run_brougham(const TempDir& dir, const std::string& arguments,
-                                  const std::string& environment = "env -u CI") {
+                                  const std::string& environment = clean_environment) {
     const std::filesystem::path out = dir.path / ".stdout", err = dir.path / ".stderr";
     const std::string command = "cd " + quoted(dir.path) + " && " + environment + " '" +
                                 BROUGHAM_EXECUTABLE + "' " + arguments + " >" + quoted(out) +
