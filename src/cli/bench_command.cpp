@@ -101,11 +101,10 @@ int run_bench(const BenchOptions& options) {
     for (const auto& [name, member] : stages)
         console.detail("median " + std::string(name) + " " +
                        ms_text(median_ms(result.frames, member)));
-    console.line("bench: " + std::to_string(result.frames.size()) + " frames of " +
-                 options.scene.string() + " after one warm-up, median " +
-                 ms_text(median_ms(result.frames, &FrameTiming::total)) + ", " +
-                 std::to_string(threads) + " thread(s), in " +
-                 seconds_text(start.elapsed_seconds()));
+    console.line(
+        "bench: " + std::to_string(result.frames.size()) + " frames of " + options.scene.string() +
+        " after one warm-up, median " + ms_text(median_ms(result.frames, &FrameTiming::total)) +
+        ", " + std::to_string(threads) + " thread(s), in " + seconds_text(start.elapsed_seconds()));
     return 0;
 }
 

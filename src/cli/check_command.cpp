@@ -111,8 +111,8 @@ void print_case_lines(const SceneCheck& s, Console& console) {
             console.line(std::string(verdict_name(g.result.verdict)) + "  " + s.name + ": " +
                          describe_comparison(g, s.thresholds));
     }
-    console.detail(s.name + ": " + std::to_string(s.width) + "x" + std::to_string(s.height) +
-                   ", " + seconds_text(s.seconds) + " (parse, load, render, compare)");
+    console.detail(s.name + ": " + std::to_string(s.width) + "x" + std::to_string(s.height) + ", " +
+                   seconds_text(s.seconds) + " (parse, load, render, compare)");
 }
 
 std::string summary(const GoldenCheckRun& run) {
@@ -138,8 +138,8 @@ std::string summary(const GoldenCheckRun& run) {
             for (const GoldenComparison& g : s.comparisons)
                 if (g.written) g.missing ? ++missing : ++replaced[int(g.replaced.verdict)];
         std::string what;
-        for (Verdict v : {Verdict::warning, Verdict::failure, Verdict::mismatch,
-                          Verdict::file_error})
+        for (Verdict v :
+             {Verdict::warning, Verdict::failure, Verdict::mismatch, Verdict::file_error})
             if (replaced[int(v)])
                 what += (what.empty() ? "" : ", ") + std::to_string(replaced[int(v)]) + " " +
                         verdict_name(v);
@@ -157,8 +157,7 @@ int run_check(const CheckOptions& o) {
     if (o.accept_warnings && !o.update)
         throw UsageError("--accept-warnings: needs --update (it says which goldens --update may "
                          "replace)");
-    if (o.allow_update_in_ci && !o.update)
-        throw UsageError("--allow-update-in-ci: needs --update");
+    if (o.allow_update_in_ci && !o.update) throw UsageError("--allow-update-in-ci: needs --update");
     if (o.update && !o.allow_update_in_ci) {
         const std::string ci = ci_server_variable();
         if (!ci.empty())
@@ -241,8 +240,7 @@ Subcommand add_check_command(CLI::App& app) {
     sub->add_flag("--allow-update-in-ci", options->allow_update_in_ci,
                   "With --update: make goldens on a CI server on purpose (e.g. in the CI "
                   "container, for bit-identical goldens)");
-    sub->add_flag("-r,--recursive", options->recursive,
-                  "Search scene folders' sub-folders too");
+    sub->add_flag("-r,--recursive", options->recursive, "Search scene folders' sub-folders too");
     sub->add_option("--report", options->report_dir,
                     "Report folder: index.html, junit.xml, new images of failing scenes")
         ->type_name("DIR")

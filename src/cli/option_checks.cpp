@@ -32,8 +32,8 @@ bool parse_number(const std::string& text, double& value) {
 } // namespace
 
 CLI::Validator integer_from(long long lo, long long hi) {
-    const std::string rule = "must be an integer from " + std::to_string(lo) + " to " +
-                             std::to_string(hi);
+    const std::string rule =
+        "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
     return CLI::Validator(
         [lo, hi, rule](std::string& text) -> std::string {
             long long value = 0;

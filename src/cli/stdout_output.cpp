@@ -22,7 +22,8 @@ public:
     ScratchFolder() {
         std::string name = (std::filesystem::temp_directory_path() / "brougham-stdout-XXXXXX");
         if (!mkdtemp(name.data()))
-            throw Error("-o -: cannot create a scratch folder: " + std::string(std::strerror(errno)));
+            throw Error("-o -: cannot create a scratch folder: " +
+                        std::string(std::strerror(errno)));
         path_ = name;
     }
     ~ScratchFolder() {
@@ -56,7 +57,8 @@ write_to_stdout(const std::function<WriteSummary(const std::filesystem::path&)>&
     for (std::size_t done = 0; done < bytes.size();) {
         const ssize_t n = ::write(STDOUT_FILENO, bytes.data() + done, bytes.size() - done);
         if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) throw Error("-o -: cannot write to stdout: " + std::string(std::strerror(errno)));
+        if (n <= 0)
+            throw Error("-o -: cannot write to stdout: " + std::string(std::strerror(errno)));
         done += std::size_t(n);
     }
     return summary;

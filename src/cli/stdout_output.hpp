@@ -16,6 +16,7 @@ void check_stdout_takes_an_image();
 
 // Calls write(<scratch>/frame.png), then copies that file to stdout. Throws Error("-o -: …")
 // when the copy fails (a closed pipe, a full disk).
-WriteSummary write_to_stdout(const std::function<WriteSummary(const std::filesystem::path&)>& write);
+WriteSummary
+write_to_stdout(const std::function<WriteSummary(const std::filesystem::path&)>& write);
 
 } // namespace brougham::cli

@@ -17,7 +17,8 @@ bool starts_with(const std::string& s, const std::string& prefix) {
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // The subcommand being parsed when the error came, or null at the top level.
@@ -161,12 +162,14 @@ std::string describe_parse_error(const CLI::ParseError& error, const CLI::App& r
             if (eq != std::string::npos)
                 return rest.substr(0, eq) + ": cannot read '" + rest.substr(eq + 3) + "'";
         }
-        const std::size_t value = message.find("The value "), allowed = message.find(" is not an allowed value for ");
+        const std::size_t value = message.find("The value "),
+                          allowed = message.find(" is not an allowed value for ");
         if (value == 0 && allowed != std::string::npos)
             return message.substr(allowed + 29) + ": '" + message.substr(10, allowed - 10) +
                    "' is not allowed";
     }
-    if (is<CLI::ValidationError>(error)) return message; // "<option>: <message>" (option_checks.hpp)
+    if (is<CLI::ValidationError>(error))
+        return message; // "<option>: <message>" (option_checks.hpp)
     return where(sub) + message;
 }
 

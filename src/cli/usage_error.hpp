@@ -16,7 +16,8 @@ inline constexpr int exit_usage = 64;
 // Thrown by a command for an argument it cannot use; main() prints it and exits 64.
 class UsageError : public std::runtime_error {
 public:
-    explicit UsageError(const std::string& message) : std::runtime_error(message) {}
+    explicit UsageError(const std::string& message)
+        : std::runtime_error(message) {}
 };
 
 // CLI11's error in brougham's words, naming the subcommand or option it is about: unknown

@@ -138,9 +138,8 @@ std::filesystem::path frame_path(const std::string& pattern, int frame) {
 std::string suggested_frame_pattern(const std::string& output) {
     const std::filesystem::path path(output);
     const std::string stem = path.stem().string();
-    const std::filesystem::path named =
-        path.parent_path() / ((stem.empty() ? "frame" : stem) + "_%04d" +
-                              path.extension().string());
+    const std::filesystem::path named = path.parent_path() / ((stem.empty() ? "frame" : stem) +
+                                                              "_%04d" + path.extension().string());
     return named.string();
 }
 

@@ -8,7 +8,8 @@ namespace brougham {
 bool ci_value_counts(const char* value) {
     if (!value || !*value) return false;
     std::string lower;
-    for (const char* c = value; *c; ++c) lower += char(std::tolower(static_cast<unsigned char>(*c)));
+    for (const char* c = value; *c; ++c)
+        lower += char(std::tolower(static_cast<unsigned char>(*c)));
     return lower != "false" && lower != "0";
 }
 

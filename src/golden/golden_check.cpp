@@ -247,9 +247,9 @@ void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options, 
             throw;
         }
         first.thresholds = thresholds_for(scene.test);
-        first.custom_thresholds =
-            scene.test.fail || scene.test.fail_percent || scene.test.hard_fail || scene.test.warn ||
-            scene.test.z_tolerance || scene.test.z_relative;
+        first.custom_thresholds = scene.test.fail || scene.test.fail_percent ||
+                                  scene.test.hard_fail || scene.test.warn ||
+                                  scene.test.z_tolerance || scene.test.z_relative;
         const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
         first.warnings = diagnostics.warnings();
         RenderSettings settings;
@@ -356,7 +356,8 @@ void check_golden_names_are_distinct(const std::vector<fs::path>& scene_files) {
             Diagnostics ignored;
             const Scene scene = parse_scene_file(scene_file, ignored);
             names.clear();
-            for (int frame : checked_frames(scene)) names.push_back(golden_base_name(scene, stem, frame));
+            for (int frame : checked_frames(scene))
+                names.push_back(golden_base_name(scene, stem, frame));
         } catch (const std::exception&) {
         }
         for (const std::string& name : names) {
@@ -381,8 +382,9 @@ bool prepare_golden_folder(const fs::path& golden_dir, bool create) {
                     ": the golden folder does not exist (check --update creates it)");
     const fs::path parent = fs::absolute(golden_dir, ec).lexically_normal().parent_path();
     if (!fs::is_directory(parent, ec))
-        throw Error(golden_dir.string() + ": the golden folder does not exist, nor does its "
-                                          "parent folder '" +
+        throw Error(golden_dir.string() +
+                    ": the golden folder does not exist, nor does its "
+                    "parent folder '" +
                     parent.string() + "' (check the path; --update creates only the last folder)");
     if (!fs::create_directory(golden_dir, ec) && ec)
         throw Error(golden_dir.string() + ": cannot create the golden folder: " + ec.message());

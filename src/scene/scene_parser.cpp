@@ -188,8 +188,8 @@ GoldenTolerances read_test(const TableReader& root,
     GoldenTolerances test;
     const auto table = root.subtable("test", "a [test] table");
     if (!table) return test;
-    table->allow_only(
-        {"fail", "fail_percent", "hard_fail", "warn", "z_tolerance", "z_relative", "frames", "format"});
+    table->allow_only({"fail", "fail_percent", "hard_fail", "warn", "z_tolerance", "z_relative",
+                       "frames", "format"});
     test.fail = table->non_negative("fail");
     test.fail_percent = table->non_negative("fail_percent");
     if (test.fail_percent && *test.fail_percent > 100)
@@ -199,8 +199,9 @@ GoldenTolerances read_test(const TableReader& root,
     test.warn = table->non_negative("warn");
     test.z_tolerance = table->non_negative("z_tolerance");
     test.z_relative = table->non_negative("z_relative");
-    test.format = table->choice<GoldenFormat>("format", {{"png", GoldenFormat::png},
-                                                          {"exr", GoldenFormat::exr}})
+    test.format = table
+                      ->choice<GoldenFormat>(
+                          "format", {{"png", GoldenFormat::png}, {"exr", GoldenFormat::exr}})
                       .value_or(GoldenFormat::png);
     if (const toml::node* node = table->find("frames")) {
         const toml::array* frames = node->as_array();

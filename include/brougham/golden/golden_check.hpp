@@ -16,8 +16,8 @@
 // A case's verdict is the worst of its comparisons; a frame that cannot be rendered is that
 // case's FILE ERROR, and a scene that cannot be parsed or loaded is one FILE ERROR case named
 // <stem> (`scene_error` tells a scene that does not parse, whose located message the report
-// shows as a failure of the scene). `[test] frames` outside `[animation] frames`, or without `[animation]`, is a
-// parse error located at the key (scene-format.md).
+// shows as a failure of the scene). `[test] frames` outside `[animation] frames`, or without
+// `[animation]`, is a parse error located at the key (scene-format.md).
 //
 // What is written, and where:
 //   - in the report folder, for each failing comparison (verdict ≥ FAILURE): the new image
@@ -54,9 +54,9 @@ namespace brougham {
 struct GoldenComparison {
     std::filesystem::path golden; // <golden>/<base>.png or .exr (may not exist: `missing`)
     int frame = 0;
-    bool missing = false; // no golden at all for this frame: FAILURE
-    CompareResult result; // for a missing golden: verdict failure, reason says so
-    bool written = false; // rewritten (or created) by `update`; result is then PASS
+    bool missing = false;   // no golden at all for this frame: FAILURE
+    CompareResult result;   // for a missing golden: verdict failure, reason says so
+    bool written = false;   // rewritten (or created) by `update`; result is then PASS
     CompareResult replaced; // when written: the comparison the old golden gave (or missing)
 
     // For the report: display PNGs (sRGB 8-bit) as file bytes; empty when not available.
@@ -118,8 +118,7 @@ struct GoldenCheckRun {
 // ...") for a path that does not exist or a folder without scenes (saying how many its
 // sub-folders hold, when they do and `recursive` is off).
 std::vector<std::filesystem::path>
-expand_scene_arguments(const std::vector<std::filesystem::path>& arguments,
-                       bool recursive = false);
+expand_scene_arguments(const std::vector<std::filesystem::path>& arguments, bool recursive = false);
 
 // Throws Error naming both files when two of the scene files would compare the same golden
 // name (two scenes with the same stem in different folders; a scene x.1.toml beside an x.toml
