@@ -232,7 +232,13 @@ std::string describe_comparison(const GoldenComparison& g, const CompareThreshol
            std::to_string(r.warning_pixels) + " warn, max " + number(r.max_error) + " at (" +
            std::to_string(r.max_x) + ", " + std::to_string(r.max_y) + ") " + r.max_channel +
            (r.max_error > t.hard_fail ? " > hard_fail " + number(t.hard_fail) : "") + ", PSNR " +
-           number(r.psnr, "%.2f") + " dB";
+           number(r.psnr, "%.2f") + " dB" +
+           (r.has_z && r.z_max_error > 0
+                ? "; Z: " + std::to_string(r.z_failing_pixels) + " beyond " +
+                      number(t.z_tolerance) + " + " + number(t.z_relative) + "·|Z|, max " +
+                      number(r.z_max_error) + " at (" + std::to_string(r.z_max_x) + ", " +
+                      std::to_string(r.z_max_y) + ")"
+                : "");
 }
 
 std::vector<const SceneCheck*> scenes_worst_first(const GoldenCheckRun& run) {

@@ -14,9 +14,17 @@
 // Both list cases (golden_check.hpp): a scene checked at several frames is one section and one
 // test case per frame, named <stem>.<frame>; otherwise one per scene, named <stem>.
 //
-// JUnit (`junit.xml`): one <testcase classname="golden" name="<case name>"> per case; FAILURE and
-// MISMATCH are <failure>, FILE ERROR is <error>, a WARNING passes and says so in <system-out>;
-// orphans are listed in the suite's <system-out>.
+// JUnit (`junit.xml`): one <testcase classname="golden" name="<case name>"> per case — the name
+// never carries the verdict, since CI servers key a test's history on it. FAILURE and MISMATCH
+// are <failure>; a scene that does not parse is <failure type="SCENE ERROR"> whose message is
+// its located error (file:line:col: key: what); any other FILE ERROR is <error>. A WARNING is
+// <skipped type="WARNING" message="WARNING (passes): …">: JUnit has no warning status, and
+// <skipped> is the one outcome besides pass and fail that GitLab (its test report and merge
+// request widget) and Jenkins (the JUnit plugin) both draw visibly, with the message, while
+// neither counts it as a failure — so the pipeline passes, as the exit code 1 lets it, and the
+// case does not look like a plain pass. Every case's <system-out> has its comparisons in full;
+// orphans are listed in the suite's <system-out>. Each case's time is its own parse, load,
+// render and compare (golden_check.hpp), the suite's their sum.
 
 #include <filesystem>
 #include <string>
