@@ -196,7 +196,11 @@ TEST(CheckFrames, BadFrameListsAreLocatedErrorsNamingTheSceneAndKey) {
         << run.err;
     const std::string junit = read_file(dir.path / "report" / "junit.xml");
     EXPECT_NE(junit.find("name=\"anim\""), std::string::npos) << "one case, named after the stem";
-    EXPECT_NE(junit.find("<error type=\"FILE ERROR\""), std::string::npos) << junit;
+    // In the JUnit XML the scene is what is wrong: a failure whose message is the located error.
+    EXPECT_NE(junit.find("<failure type=\"SCENE ERROR\" message=\"" + scene.string() +
+                         ":2:10: test.frames: "),
+              std::string::npos)
+        << junit;
     EXPECT_TRUE(fs::is_empty(dir.path / "golden"));
 }
 

@@ -33,6 +33,8 @@ if(CMAKE_SCRIPT_MODE_FILE)
   string(REGEX MATCHALL "\nbrougham: error: " error_lines "${text}")
   list(LENGTH error_lines errors)
   string(REGEX REPLACE "\nbrougham: (error|warning): [^\n]*" "" other "${text}")
+  # ... and, after a success, the one summary line every command ends with.
+  string(REGEX REPLACE "\nrender: 1 frame written to [^\n]*" "" other "${other}")
   string(STRIP "${other}" other)
   if(NOT other STREQUAL "")
     message(FATAL_ERROR "${MODEL}: stderr has lines that are neither errors nor warnings:\n${err}")

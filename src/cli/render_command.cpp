@@ -15,6 +15,7 @@
 #include "brougham/frames/frame_render.hpp"
 #include "brougham/frames/frame_sequence.hpp"
 #include "brougham/image/image_io.hpp"
+#include "brougham/render/empty_frame.hpp"
 #include "brougham/render/memory_budget.hpp"
 #include "brougham/render/scene_renderer.hpp"
 #include "brougham/scene/animation.hpp"
@@ -135,6 +136,22 @@ extern "C" void on_interrupt(int) {
     interrupted = 1;
 }
 
+// SIGINT goes to on_interrupt while this lives; the previous handler comes back however the
+// frame loop ends (an error under --strict included).
+class InterruptHandler {
+public:
+    InterruptHandler()
+        : previous_(std::signal(SIGINT, on_interrupt)) {
+        interrupted = 0;
+    }
+    ~InterruptHandler() { std::signal(SIGINT, previous_); }
+    InterruptHandler(const InterruptHandler&) = delete;
+    InterruptHandler& operator=(const InterruptHandler&) = delete;
+
+private:
+    void (*previous_)(int);
+};
+
 // Which frames a render draws and where each goes.
 struct FramePlan {
     std::vector<int> frames; // in order
@@ -224,15 +241,44 @@ void check_outputs(const FramePlan& plan, const Scene& scene) {
 
 struct FramesWritten {
     std::size_t done = 0, skipped = 0; // done includes the skipped ones
+    std::size_t redone = 0;            // on disk from another scene, rendered again (--resume)
     WriteSummary written;
 };
+
+// Why --resume must not keep an output already on disk: its metadata names another scene hash
+// (frame_render.hpp). Empty when it may be kept, which includes a file that records no hash
+// (written by another tool, or a format without text metadata).
+std::string stale_output_reason(const std::filesystem::path& output, const std::string& hash) {
+    ImageMetadata metadata;
+    try {
+        metadata = read_image_metadata(output);
+    } catch (const Error&) {
+        return {};
+    }
+    const std::string theirs = metadata_value(metadata, "brougham:scene-hash");
+    if (!theirs.empty() && theirs != hash)
+        return "it was rendered from another scene or other options (scene hash " + theirs +
+               ", this render's " + hash + ")";
+    return {};
+}
 
 // Draws, resolves and writes each planned frame with one renderer, stopping after the frame
 // being written when SIGINT arrives; phase times accumulate into `ms`. Says what it does on
 // `console`: the progress bar on a terminal, one line per frame off one (for a sequence).
+// Warns about a frame with no fragments, naming the likely cause (render/empty_frame.hpp);
+// under --strict the warning is an error.
+void warn_if_empty(const raster::DrawStats& frame_stats, const Scene& posed,
+                   const SceneAssets& assets, int frame, bool sequence, Diagnostics& diagnostics) {
+    if (!frame_is_empty(frame_stats)) return;
+    diagnostics.warn(FileLoc{posed.file.string()},
+                     (sequence ? "frame " + std::to_string(frame) + ": " : std::string()) +
+                         "nothing was drawn: " + empty_frame_cause(posed, assets, frame_stats));
+}
+
 FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan, const Scene& scene,
-                            const SceneAssets& assets, raster::DrawStats& stats,
-                            std::map<std::string, double>& ms, Console& console) {
+                            const SceneAssets& assets, const std::string& hash,
+                            raster::DrawStats& stats, std::map<std::string, double>& ms,
+                            Diagnostics& diagnostics, Console& console) {
     RenderSettings settings;
     settings.rasterizer = options.rasterizer;
     settings.threads = options.threads;
@@ -248,26 +294,36 @@ FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan,
                std::to_string(total);
     };
 
-    interrupted = 0;
-    const auto previous_handler = std::signal(SIGINT, on_interrupt);
+    const InterruptHandler interrupt_handler;
     if (total > 1) console.progress(progress_bar("frame", 0, total));
     for (const int frame : plan.frames) {
         if (interrupted) break;
         const std::filesystem::path output = plan.output_of(frame);
         std::error_code ec;
         if (options.resume && !plan.to_stdout && std::filesystem::exists(output, ec)) {
-            ++result.skipped;
-            ++result.done;
-            if (per_frame_lines)
-                console.line("kept " + output.string() + " (" + counted(frame) +
-                             ": already there, --resume)");
-            if (total > 1) console.progress(progress_bar("frame", result.done, total));
-            continue;
+            const std::string stale = stale_output_reason(output, hash);
+            if (stale.empty()) {
+                ++result.skipped;
+                ++result.done;
+                if (per_frame_lines)
+                    console.line("kept " + output.string() + " (" + counted(frame) +
+                                 ": already there, --resume)");
+                if (total > 1) console.progress(progress_bar("frame", result.done, total));
+                continue;
+            }
+            ++result.redone;
+            console.line("rendering " + output.string() + " again: " + stale);
         }
         Stopwatch phase, whole;
-        const Scene posed = draw_frame(options.view, scene, assets, renderer, frame, fb, stats);
+        raster::DrawStats frame_stats;
+        const Scene posed =
+            draw_frame(options.view, scene, assets, renderer, frame, fb, frame_stats);
+        stats += frame_stats;
+        warn_if_empty(frame_stats, posed, assets, frame, total > 1, diagnostics);
+        flush_warnings(diagnostics, console);
         const double draw_ms = phase.lap_ms();
         resolve_frame(fb, posed, image, settings.threads);
+        image.metadata = frame_metadata(settings, hash);
         const double resolve_ms = phase.lap_ms();
         const WriteSummary frame_written =
             plan.to_stdout ? write_to_stdout([&](const std::filesystem::path& file) {
@@ -287,7 +343,6 @@ FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan,
                        ", resolve " + ms_text(resolve_ms) + ", write " + ms_text(write_ms));
         if (total > 1) console.progress(progress_bar("frame", result.done, total));
     }
-    std::signal(SIGINT, previous_handler);
     console.end_progress();
     return result;
 }
@@ -305,6 +360,8 @@ std::string render_summary(const FramePlan& plan, const FramesWritten& result, d
         text += plan.folder();
     if (result.skipped)
         text += " (" + std::to_string(result.skipped) + " already there, kept by --resume)";
+    if (result.redone)
+        text += " (" + std::to_string(result.redone) + " of them from another scene, replaced)";
     return text + " in " + seconds_text(seconds);
 }
 
@@ -350,8 +407,10 @@ int run_render(const RenderOptions& options) {
                    (options.rasterizer == RasterizerKind::tiled ? "tiled" : "reference") +
                    " rasterizer, " + std::to_string(threads) + " thread(s)");
 
+    const std::string hash = scene_hash(scene, options.overrides, options.view);
     raster::DrawStats stats;
-    const FramesWritten result = render_frames(options, plan, scene, assets, stats, ms, console);
+    const FramesWritten result =
+        render_frames(options, plan, scene, assets, hash, stats, ms, diagnostics, console);
     ms["total"] = start.elapsed_ms();
     if (options.stats)
         print_stats_json(options, scene, threads, stats, result.written.nan_components, ms);
@@ -397,7 +456,9 @@ Subcommand add_render_command(CLI::App& app) {
     sub->add_option("--shard", options->shard,
                     "Render every n-th frame of the range starting at the i-th: i/n")
         ->type_name("i/n");
-    sub->add_flag("--resume", options->resume, "Skip frames whose output file already exists");
+    sub->add_flag("--resume", options->resume,
+                  "Skip frames already on disk, but render again those another scene drew (their "
+                  "scene hash differs)");
     sub->add_flag("--strict", options->strict, "Treat warnings as errors");
     sub->add_flag("--stats", options->stats, "Print one JSON line of counts and timings");
     add_verbosity_flags(sub, options->verbosity);

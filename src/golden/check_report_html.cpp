@@ -9,6 +9,7 @@
 
 #include "brougham/core/atomic_file.hpp"
 #include "brougham/core/version.hpp"
+#include "brougham/image/image_io.hpp"
 #include "golden/markup_escape.hpp"
 
 namespace brougham {
@@ -140,6 +141,18 @@ std::string image_figure(const std::string& png, const std::string& role, const 
            label + "</b> " + caption + "</figcaption></figure>";
 }
 
+// "brougham 0.2.0 · tiled rasterizer · x86-64 SSE2", from a file's metadata (frame_render.hpp).
+std::string provenance_text(const ImageMetadata& m) {
+    const std::string software = metadata_value(m, "Software");
+    if (software.empty()) return "not recorded";
+    std::string text = software;
+    if (const std::string r = metadata_value(m, "brougham:rasterizer"); !r.empty())
+        text += " · " + r + " rasterizer";
+    if (const std::string simd = metadata_value(m, "brougham:simd"); !simd.empty())
+        text += " · " + simd;
+    return text;
+}
+
 void write_stats(std::ostringstream& out, const GoldenComparison& g, const CompareThresholds& t,
                  bool custom) {
     const CompareResult& r = g.result;
@@ -165,9 +178,33 @@ void write_stats(std::ostringstream& out, const GoldenComparison& g, const Compa
                                   number(t.fail_percent) + " %)");
         row("warning pixels", std::to_string(r.warning_pixels));
     }
-    row("tolerances", "fail " + number(t.fail) + ", warn " + number(t.warn) + ", hard_fail " +
-                          number(t.hard_fail) + ", fail_percent " + number(t.fail_percent) +
-                          (custom ? " (from the scene's [test])" : " (defaults)"));
+    row("tolerances",
+        "fail " + number(t.fail) + ", warn " + number(t.warn) + ", hard_fail " +
+            number(t.hard_fail) + ", fail_percent " + number(t.fail_percent) +
+            (r.has_z ? ", Z " + number(t.z_tolerance) + " + " + number(t.z_relative) + "·|Z|"
+                     : std::string()) +
+            (custom ? " (from the scene's [test])" : " (defaults)"));
+    if (r.has_z && !r.identical && !g.missing && r.verdict != Verdict::mismatch &&
+        r.verdict != Verdict::file_error)
+        row("Z", std::to_string(r.z_failing_pixels) + " pixels beyond tolerance, max " +
+                     number(r.z_max_error) + " at (" + std::to_string(r.z_max_x) + ", " +
+                     std::to_string(r.z_max_y) + ")");
+    // Provenance: what made each file, so a difference between machines or versions shows.
+    const std::string made_new = provenance_text(g.new_metadata);
+    if (!g.missing) {
+        const std::string made_golden = provenance_text(g.golden_metadata);
+        row("golden made by",
+            markup_escaped(made_golden) + (made_golden != made_new && made_golden != "not recorded"
+                                               ? " <b>(not what made the new image)</b>"
+                                               : ""));
+        const std::string golden_hash = metadata_value(g.golden_metadata, "brougham:scene-hash"),
+                          new_hash = metadata_value(g.new_metadata, "brougham:scene-hash");
+        if (!golden_hash.empty() && golden_hash != new_hash)
+            row("scene", "the golden was drawn from another version of the scene (scene hash " +
+                             markup_escaped(golden_hash) + ", now " + markup_escaped(new_hash) +
+                             ")");
+    }
+    row("new made by", markup_escaped(made_new));
     std::string files;
     for (const auto* f : {&g.new_file, &g.diff_file})
         if (!f->empty())

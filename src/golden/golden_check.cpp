@@ -103,6 +103,7 @@ Image render_frame(const Scene& scene, const SceneAssets& assets, SceneRenderer&
 
 struct FrameContext {
     const Scene& scene;
+    const std::string& scene_hash; // for the new images' metadata, as `render` writes it
     const GoldenCheckOptions& options;
     const CompareThresholds& thresholds;
     const fs::path& scratch;
@@ -120,6 +121,7 @@ GoldenComparison compare_with_golden(const FrameContext& c, const fs::path& gold
     comparison.missing = missing;
     comparison.new_png = new_png;
     const FloatImage new_image = read_image(new_path);
+    comparison.new_metadata = read_image_metadata(new_path);
     if (missing) {
         comparison.result.verdict = Verdict::failure;
         comparison.result.width = new_image.width;
@@ -136,6 +138,7 @@ GoldenComparison compare_with_golden(const FrameContext& c, const fs::path& gold
             comparison.result.reason = e.what();
         }
         if (comparison.result.verdict != Verdict::file_error) {
+            comparison.golden_metadata = read_image_metadata(golden);
             comparison.result = compare_images(new_image, golden_image, c.thresholds);
             const std::string stem = golden.stem().string();
             comparison.golden_png = golden_display_png(golden_image, golden, c.scene.image.exposure,
@@ -162,6 +165,7 @@ GoldenComparison compare_with_golden(const FrameContext& c, const fs::path& gold
         comparison.replaced = comparison.result;
         comparison.result = compare_images(new_image, new_image, c.thresholds);
         comparison.golden_png = new_png;
+        comparison.golden_metadata = comparison.new_metadata;
         c.run.written.push_back(golden);
     }
     return comparison;
@@ -199,7 +203,8 @@ void update_report_files(const fs::path& report, const std::string& base,
 
 void check_frame(const FrameContext& c, const SceneAssets& assets, const std::string& stem,
                  int frame, SceneCheck& check) {
-    const Image image = render_frame(c.scene, assets, c.renderer, frame);
+    Image image = render_frame(c.scene, assets, c.renderer, frame);
+    image.metadata = frame_metadata(c.renderer.settings(), c.scene_hash);
     check.width = image.width;
     check.height = image.height;
     const std::string base = golden_base_name(c.scene, stem, frame);
@@ -255,7 +260,8 @@ void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options, 
         RenderSettings settings;
         settings.threads = options.threads;
         SceneRenderer renderer(settings);
-        const FrameContext context{scene, options, first.thresholds, scratch, run, renderer};
+        const std::string hash = scene_hash(scene, {}, View::shaded);
+        const FrameContext context{scene, hash, options, first.thresholds, scratch, run, renderer};
         bool is_first = true;
         for (int frame : checked_frames(scene)) {
             SceneCheck check = first;

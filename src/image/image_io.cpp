@@ -28,8 +28,8 @@ WriteSummary write_image(const Image& image, const std::filesystem::path& path) 
         if (image.color.size() != image.pixel_count())
             throw Error(FileLoc{path.string()},
                         "image buffers do not match its size (internal error)");
-        return write_png_rgb8(image.color, image.width, image.height, path, PixelEncoding::srgb,
-                              image.exposure);
+        return write_png_rgb8(image.color, image.width, image.height, path, image.encoding,
+                              image.exposure, image.metadata);
     case ImageFormat::exr:
         return formats::write_exr(image, path);
     case ImageFormat::oiio_float:
@@ -44,6 +44,12 @@ WriteSummary write_image(const Image& image, const std::filesystem::path& path) 
                 (ext.empty() ? std::string("no extension") : "unknown extension '" + ext + "'") +
                     ": brougham writes .png, .exr, .tif, .tiff, .hdr, .jpg, .jpeg, .bmp, .tga, "
                     ".ppm");
+}
+
+std::string metadata_value(const ImageMetadata& metadata, const std::string& name) {
+    for (const auto& [key, value] : metadata)
+        if (key == name) return value;
+    return {};
 }
 
 int FloatImage::find_channel(const std::string& name) const {

@@ -59,6 +59,8 @@ struct Functions {
     // false with the reason in `error` when the map is unknown.
     bool (*color_map)(const float* values, int width, int height, const std::string& map,
                       float* rgb, std::string& error);
+    // The file's string attributes (image_file_formats.hpp, read_oiio_metadata).
+    ImageMetadata (*read_metadata)(const std::filesystem::path&);
 };
 
 // In brougham_core: the module's functions, loading it on the first call (later calls reuse

@@ -80,6 +80,10 @@ void write_oiio_float_image(const FloatImage& image, const std::filesystem::path
     oiio_plugin::functions().write_float_image(image, path);
 }
 
+ImageMetadata read_oiio_metadata(const std::filesystem::path& path) {
+    return oiio_plugin::functions().read_metadata(path);
+}
+
 } // namespace formats
 
 FloatImage read_image(const std::filesystem::path& path) {

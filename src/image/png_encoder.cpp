@@ -46,11 +46,13 @@ void append_bytes(void* context, void* data, int size) {
 
 } // namespace
 
-std::vector<std::byte> encode_png(const std::uint8_t* pixels, int width, int height, int channels) {
+std::vector<std::byte> encode_png(const std::uint8_t* pixels, int width, int height, int channels,
+                                  const ImageMetadata& metadata) {
     std::vector<std::byte> png;
     if (stbi_write_png_to_func(append_bytes, &png, width, height, channels, pixels,
                                width * channels) == 0)
         throw Error("stb_image_write could not encode the PNG");
+    insert_text_chunks(png, metadata); // stb_image_write writes no text chunks (png_text.cpp)
     return png;
 }
 

@@ -47,6 +47,11 @@ void check_image(const Image& image, const std::filesystem::path& path) {
             throw Error(where, "AOV '" + aov.name + "' does not match the image (internal error)");
 }
 
+// The image's metadata as string attributes (a later one of the same name replaces Software's).
+void add_metadata(OIIO::ImageSpec& spec, const ImageMetadata& metadata) {
+    for (const auto& [name, value] : metadata) spec.attribute(name, value);
+}
+
 float finite_or_zero(float v, std::size_t& nan_count) {
     if (std::isnan(v)) {
         ++nan_count;
@@ -112,6 +117,7 @@ WriteSummary write_exr(const Image& image, const std::filesystem::path& path) {
     spec.attribute("worldToNDC", OIIO::TypeMatrix44, &image.world_to_ndc[0][0]);
     spec.attribute("Software", std::string("brougham ") + version);
     if (!image.scene_path.empty()) spec.attribute("brougham:scene", image.scene_path);
+    add_metadata(spec, image.metadata);
 
     write_file_atomically(path, [&](const std::filesystem::path& temp) {
         write_with_oiio(path, temp, spec, OIIO::TypeDesc::FLOAT, pixels.data());
@@ -126,11 +132,11 @@ WriteSummary write_oiio_rgb(const Image& image, const std::filesystem::path& pat
     WriteSummary summary;
     if (storage == RgbStorage::srgb_uint8) {
         std::vector<std::uint8_t> rgb(n * 3);
-        summary.nan_components =
-            encode_pixels(image.color, image.exposure, PixelEncoding::srgb, rgb);
+        summary.nan_components = encode_pixels(image.color, image.exposure, image.encoding, rgb);
         OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-        spec.attribute("oiio:ColorSpace", "sRGB");
+        if (image.encoding == PixelEncoding::srgb) spec.attribute("oiio:ColorSpace", "sRGB");
         spec.attribute("Software", std::string("brougham ") + version);
+        add_metadata(spec, image.metadata);
         write_file_atomically(path, [&](const std::filesystem::path& temp) {
             write_with_oiio(path, temp, spec, OIIO::TypeDesc::UINT8, rgb.data());
         });
@@ -143,6 +149,7 @@ WriteSummary write_oiio_rgb(const Image& image, const std::filesystem::path& pat
     OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT);
     spec.attribute("oiio:ColorSpace", "Linear");
     spec.attribute("Software", std::string("brougham ") + version);
+    add_metadata(spec, image.metadata);
     write_file_atomically(path, [&](const std::filesystem::path& temp) {
         write_with_oiio(path, temp, spec, OIIO::TypeDesc::FLOAT, rgb.data());
     });
@@ -165,6 +172,18 @@ void write_oiio_float_image(const FloatImage& image, const std::filesystem::path
     write_file_atomically(path, [&](const std::filesystem::path& temp) {
         write_with_oiio(path, temp, spec, OIIO::TypeDesc::FLOAT, image.values.data());
     });
+}
+
+ImageMetadata read_oiio_metadata(const std::filesystem::path& path) {
+    const FileLoc where{path.string()};
+    std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path.string());
+    if (!in) throw Error(where, "cannot read: " + OIIO::geterror());
+    ImageMetadata metadata;
+    for (const OIIO::ParamValue& p : in->spec().extra_attribs)
+        if (p.type() == OIIO::TypeDesc::STRING)
+            metadata.emplace_back(p.name().string(), p.get_string());
+    in->close();
+    return metadata;
 }
 
 } // namespace formats

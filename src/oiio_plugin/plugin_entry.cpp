@@ -12,6 +12,7 @@ brougham_oiio_plugin_v1() {
                                                         brougham::read_image,
                                                         brougham::oiio_plugin::read_texture_pixels,
                                                         brougham::oiio_plugin::compare,
-                                                        brougham::oiio_plugin::color_map};
+                                                        brougham::oiio_plugin::color_map,
+                                                        formats::read_oiio_metadata};
     return &table;
 }

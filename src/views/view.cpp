@@ -1,5 +1,6 @@
 #include "brougham/views/view.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "brougham/render/rasterizer_choice.hpp"
@@ -11,6 +12,30 @@
 #include "brougham/views/wireframe_view.hpp"
 
 namespace brougham {
+
+const char* view_name(View view) {
+    switch (view) {
+    case View::shaded:
+        return "shaded";
+    case View::depth:
+        return "depth";
+    case View::normals:
+        return "normals";
+    case View::overdraw:
+        return "overdraw";
+    case View::overdraw_heat:
+        return "overdraw-heat";
+    case View::uv:
+        return "uv";
+    case View::barycentric:
+        return "barycentric";
+    case View::wireframe:
+        return "wireframe";
+    case View::tiles:
+        return "tiles";
+    }
+    return "?";
+}
 
 void check_view_attributes(View view, const Scene& scene, const SceneAssets& assets,
                            Diagnostics& diagnostics) {
@@ -48,17 +73,29 @@ bool is_png(const std::filesystem::path& path) {
     return image_format_of(path) == ImageFormat::png;
 }
 
-// A raw view picture: 8-bit PNG as is, or into another format's linear channels.
-WriteSummary write_raw(const ViewImage& view, Image image, const std::filesystem::path& output) {
-    if (is_png(output))
-        return write_png_rgb8(view.pixels, view.width, view.height, output, PixelEncoding::raw);
-    const std::size_t n = std::size_t(view.width) * std::size_t(view.height);
-    image.width = view.width, image.height = view.height;
-    image.color = view.pixels;
-    image.coverage.assign(n, 1.0f);
-    image.depth.assign(n, INFINITY);
-    image.aovs.clear();
-    return write_image(image, output);
+// A data view's picture as an image of the frame (view.hpp): its colours raw, without exposure,
+// and the frame's coverage and depth as A and Z; rows beyond the frame (overdraw-heat's legend)
+// get A 1 and Z +inf.
+Image data_image(const Image& frame, int width, int height, std::vector<glm::vec3> pixels) {
+    Image out;
+    out.width = width;
+    out.height = height;
+    out.color = std::move(pixels);
+    out.world_to_camera = frame.world_to_camera;
+    out.world_to_ndc = frame.world_to_ndc;
+    out.scene_path = frame.scene_path;
+    out.metadata = frame.metadata;
+    out.encoding = PixelEncoding::raw;
+    out.exposure = 0;
+    const std::size_t n = std::size_t(width) * std::size_t(height);
+    out.coverage.assign(n, 1.0f);
+    out.depth.assign(n, INFINITY);
+    if (width == frame.width && !frame.coverage.empty() && !frame.depth.empty()) {
+        const std::size_t rows = std::size_t(std::min(height, frame.height));
+        std::copy_n(frame.coverage.begin(), rows * std::size_t(width), out.coverage.begin());
+        std::copy_n(frame.depth.begin(), rows * std::size_t(width), out.depth.begin());
+    }
+    return out;
 }
 
 } // namespace
@@ -90,26 +127,36 @@ WriteSummary write_view(View view, const Scene& scene, const SceneAssets& assets
     switch (view) {
     case View::shaded:
         return write_image(image, output);
-    case View::overdraw:
-        write_png_gray8(overdraw_view(fb), w, h, output);
-        return {};
-    case View::overdraw_heat:
-        return write_raw(overdraw_heat_view(fb), image, output);
+    case View::overdraw: {
+        const std::vector<std::uint8_t> counts = overdraw_view(fb);
+        if (is_png(output)) {
+            write_png_gray8(counts, w, h, output, image.metadata);
+            return {};
+        }
+        std::vector<glm::vec3> grey(counts.size());
+        for (std::size_t i = 0; i < counts.size(); ++i) grey[i] = glm::vec3(float(counts[i]) / 255);
+        return write_image(data_image(image, w, h, std::move(grey)), output);
+    }
+    case View::overdraw_heat: {
+        ViewImage heat = overdraw_heat_view(fb);
+        return write_image(data_image(image, heat.width, heat.height, std::move(heat.pixels)),
+                           output);
+    }
     case View::depth:
-        return write_raw({w, h, depth_view(image)}, image, output);
+        return write_image(data_image(image, w, h, depth_view(image)), output);
     case View::normals:
     case View::uv:
     case View::barycentric:
-        if (is_png(output)) return write_png_rgb8(image.color, w, h, output, PixelEncoding::raw);
-        return write_image(image, output);
+        return write_image(data_image(image, w, h, image.color), output);
     case View::wireframe: {
         Image wired = image; // the edges go over a copy: `image` is the caller's, reused
         draw_wireframe(scene_edges(scene, assets, w, h), wire_color, wired);
         return write_image(wired, output);
     }
-    case View::tiles:
-        return write_raw(tiles_view(tile_triangle_counts(scene, assets, w, h), w, h), image,
-                         output);
+    case View::tiles: {
+        ViewImage tiles = tiles_view(tile_triangle_counts(scene, assets, w, h), w, h);
+        return write_image(data_image(image, w, h, std::move(tiles.pixels)), output);
+    }
     }
     return {};
 }

@@ -37,7 +37,8 @@ private:
 // Collects warnings. Under `strict`, a warning is an Error instead.
 class Diagnostics {
 public:
-    explicit Diagnostics(bool strict = false) : strict_(strict) {}
+    explicit Diagnostics(bool strict = false)
+        : strict_(strict) {}
 
     // Records "<loc>: <message>" (or throws Error under strict).
     void warn(const FileLoc& where, const std::string& message);

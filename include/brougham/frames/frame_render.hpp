@@ -9,6 +9,9 @@
 //   draw     render_view (views/view.hpp) of the posed scene;
 //   resolve  resolve_framebuffer with the posed camera, then the scene's exposure and path.
 
+#include <span>
+#include <string>
+
 #include "brougham/image/image.hpp"
 #include "brougham/raster/draw_stats.hpp"
 #include "brougham/raster/framebuffer.hpp"
@@ -33,5 +36,24 @@ Scene draw_frame(View view, const Scene& scene, const SceneAssets& assets,
 // depth and the EXR matrices, its exposure the PNG encode, its file the EXR's scene path.
 // threads as resolve_framebuffer.
 void resolve_frame(const Framebuffer& fb, const Scene& posed, Image& image, int threads);
+
+// What an output file records about how it was made (its metadata, image.hpp), in this order:
+//   Software             "brougham <version>"
+//   brougham:rasterizer  "tiled" or "reference" (they give the same bits, docs/design.md §3)
+//   brougham:simd        the SIMD target the build was compiled for (core/build_info.hpp)
+//   brougham:scene-hash  scene_hash (below): which scene and options drew it
+// Nothing that differs between runs of the same render (no time, host or thread count), and
+// nothing that differs between frames (two frames of the same picture, a spin's full turn, are
+// the same bytes), so a render writes the same bytes every time, and `check` writes the bytes
+// `render` does.
+ImageMetadata frame_metadata(const RenderSettings& settings, const std::string& scene_hash);
+
+// "fnv1a64:<16 hex digits>" (core/hash.hpp) of what decides the picture besides the meshes and
+// textures: the scene file's bytes, each --set override in order, the image size after the
+// overrides (--width, --height) and the view. `render --resume` compares it with an output's
+// to tell a frame of this scene from one drawn from another (a changed file, other options).
+// A mesh or texture changed under an unchanged scene does not change it. Throws Error when the
+// scene file cannot be read.
+std::string scene_hash(const Scene& scene, std::span<const std::string> overrides, View view);
 
 } // namespace brougham

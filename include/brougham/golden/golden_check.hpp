@@ -64,6 +64,11 @@ struct GoldenComparison {
     std::string golden_png; // the golden (an EXR golden converted for display)
     std::string diff_png;   // the heatmap (all black when identical)
 
+    // What the files say about how they were made (frame_render.hpp's frame_metadata): the
+    // golden's (empty for a missing one, or one made before brougham recorded it) and the new
+    // render's.
+    ImageMetadata golden_metadata, new_metadata;
+
     // Files left in the report folder (empty when none).
     std::filesystem::path new_file;  // <base>.new.png (.new.exr for an EXR golden)
     std::filesystem::path diff_file; // <base>.diff.png / <base>.exr-diff.png

@@ -2,10 +2,13 @@
 // A resolved image, ready to be written: one value per pixel, row 0 at the top.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+
+#include "brougham/image/srgb.hpp"
 
 namespace brougham {
 
@@ -21,6 +24,11 @@ struct Aov {
     std::vector<float> values;         // pixel-major: values[pixel * channels.size() + c]
 };
 
+// Text attributes carried by an output file, in order: name → value. PNG holds each as a text
+// chunk (tEXt, or iTXt for a value that is not ASCII) right after IHDR, EXR as a string
+// attribute (image_io.hpp). Pixels never depend on them: a comparison decodes pixels only.
+using ImageMetadata = std::vector<std::pair<std::string, std::string>>;
+
 struct Image {
     int width = 0;
     int height = 0;
@@ -34,6 +42,10 @@ struct Image {
     glm::mat4 world_to_ndc{1.0f};
     std::string scene_path;
     float exposure = 0; // stops, applied before the sRGB encode of 8-bit outputs
+    // How 8-bit formats turn colour into codes: the image is sRGB-encoded after exposure; a
+    // data view (depth, normals, …) is raw, round(255·v), and carries exposure 0.
+    PixelEncoding encoding = PixelEncoding::srgb;
+    ImageMetadata metadata; // written into the file (see ImageMetadata)
 
     std::size_t pixel_count() const { return std::size_t(width) * std::size_t(height); }
 };

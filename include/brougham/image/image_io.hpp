@@ -2,16 +2,18 @@
 // Image files in and out.
 //
 // Output format follows the extension (case-insensitive):
-//   .png          RGB 8-bit, linear colour × 2^exposure, clamped, sRGB-encoded by table
-//                 (stb_image_write; PNG cannot carry metadata, so nothing else is written)
+//   .png          RGB 8-bit, linear colour × 2^exposure, clamped, sRGB-encoded by table (or raw,
+//                 round(255·v), for an image whose `encoding` is raw), with the image's
+//                 metadata as text chunks after IHDR (stb_image_write, then png_text.cpp)
 //   .exr          half R,G,B (linear, no exposure, no clamp), half A = coverage, float Z =
 //                 planar depth (+inf where nothing was drawn), float AOV channels
 //                 "<aov>.<channel>", and the attributes worldToCamera and worldToNDC
 //                 (TypeMatrix44: GLM's column-major memory as is, which is what Imath's
 //                 row-vector convention reads as the same transform), Software = "brougham
-//                 <version>" and brougham:scene = the scene path
+//                 <version>", brougham:scene = the scene path, and each metadata entry as a
+//                 string attribute
 //   .tif .tiff .hdr  linear float RGB through OpenImageIO
-//   .jpg .jpeg .bmp .tga .ppm  8-bit sRGB RGB (after exposure) through OpenImageIO
+//   .jpg .jpeg .bmp .tga .ppm  8-bit RGB through OpenImageIO, encoded as for PNG
 // Any other extension is an Error. In every format a NaN colour component is written as 0
 // and counted. Every write is atomic (atomic_file.hpp): on failure the target is untouched
 // and brougham::Error("<path>: <reason>") is thrown.
@@ -52,17 +54,25 @@ WriteSummary write_image(const Image& image, const std::filesystem::path& path);
 
 // A one-channel 8-bit PNG of the values as they are (e.g. `--view overdraw` counts).
 void write_png_gray8(std::span<const std::uint8_t> values, int width, int height,
-                     const std::filesystem::path& path);
+                     const std::filesystem::path& path, const ImageMetadata& metadata = {});
 
 // An RGB 8-bit PNG of float pixels: sRGB-encoded after exposure (images) or raw
 // round(255·v) (debug views of data). Returns the NaN components written as 0.
 WriteSummary write_png_rgb8(std::span<const glm::vec3> pixels, int width, int height,
                             const std::filesystem::path& path, PixelEncoding encoding,
-                            float exposure_stops = 0);
+                            float exposure_stops = 0, const ImageMetadata& metadata = {});
 
 // An RGB 8-bit PNG of ready-made interleaved bytes (3 per pixel).
 void write_png_rgb8(std::span<const std::uint8_t> rgb, int width, int height,
-                    const std::filesystem::path& path);
+                    const std::filesystem::path& path, const ImageMetadata& metadata = {});
+
+// The text metadata an image file carries: a PNG's tEXt and iTXt chunks (read without decoding
+// the pixels or loading OpenImageIO), another format's string attributes (an EXR's). Empty when
+// the file has none; Error("<path>: …") when it cannot be read.
+ImageMetadata read_image_metadata(const std::filesystem::path& path);
+
+// The value of `name` in `metadata`, or empty.
+std::string metadata_value(const ImageMetadata& metadata, const std::string& name);
 
 // Pixels as a file holds them, converted to float: integer files give code/max (8-bit:
 // code/255; decoded from the file, *not* linearized), float files their values. Row 0 is the

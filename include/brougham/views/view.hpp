@@ -39,6 +39,9 @@ enum class View {
     tiles
 };
 
+// The view's name as --view spells it: "shaded", "overdraw-heat", …
+const char* view_name(View view);
+
 // Warns once per object whose mesh lacks what `view` shows (uv without texture coordinates);
 // under --strict that is an error. The view still draws (zeros).
 void check_view_attributes(View view, const Scene& scene, const SceneAssets& assets,
@@ -52,12 +55,17 @@ void render_view(View view, const Scene& scene, const SceneAssets& assets,
                  const RenderSettings& settings, Framebuffer& fb, raster::DrawStats& stats);
 
 // Writes one frame of `view` (rendered by render_view into fb and resolved into image) to
-// `output`, in the format its extension names (image_format_of, image_io.hpp):
-// - shaded and wireframe: write_image, as any render;
-// - normals, uv, barycentric: their colours raw (round(255·v)) to a PNG, else write_image;
-// - depth, overdraw-heat, tiles: their ViewImage raw to a PNG, else as linear colour with
-//   coverage 1 and depth +inf through write_image;
-// - overdraw: its one-channel PNG, whatever the extension.
+// `output`, in the format its extension names (image_format_of, image_io.hpp; an unknown
+// extension is refused with its Error), with the image's metadata:
+// - shaded and wireframe: write_image, as any render (sRGB 8-bit, linear float);
+// - every other view is data and written raw: an 8-bit format (PNG, JPEG, BMP, TGA, PPM) holds
+//   round(255·v) without exposure or sRGB, a float format (EXR, TIFF, HDR) v itself. normals,
+//   uv and barycentric write their colours, depth, overdraw-heat and tiles their ViewImage;
+//   overdraw writes a one-channel PNG (the code is the count), or in another format grey RGB
+//   of count/255 (in an 8-bit format the same codes);
+// - an EXR of any view carries the frame's coverage as A and its planar depth as Z (+inf where
+//   nothing was drawn), as the shaded EXR does; the rows of overdraw-heat's legend, below the
+//   frame, have A = 1 and Z = +inf.
 WriteSummary write_view(View view, const Scene& scene, const SceneAssets& assets,
                         const Framebuffer& fb, const Image& image,
                         const std::filesystem::path& output);
