@@ -143,6 +143,37 @@ TEST(RenderCommand, StatsIsOneJsonLineNamingTheRasterizer) {
     }
 }
 
+TEST(RenderCommand, BroughamThreadsSetsTheDefaultThreadCountAndIsChecked) {
+    TempDir dir;
+    write_file(dir.path / "cube.toml", spinning_cube_scene(1));
+    const ProcessResult set =
+        run_brougham(dir, "render cube.toml --stats", clean_environment + " BROUGHAM_THREADS=3");
+    ASSERT_EQ(set.exit_code, 0) << set.err;
+    EXPECT_EQ(nlohmann::json::parse(set.out)["threads"], 3) << set.out;
+    // --threads wins over the variable.
+    const ProcessResult option = run_brougham(dir, "render cube.toml --stats --threads 2",
+                                              clean_environment + " BROUGHAM_THREADS=3");
+    ASSERT_EQ(option.exit_code, 0) << option.err;
+    EXPECT_EQ(nlohmann::json::parse(option.out)["threads"], 2) << option.out;
+    // A value that is not a thread count is a usage error naming the variable.
+    const ProcessResult bad =
+        run_brougham(dir, "render cube.toml", clean_environment + " BROUGHAM_THREADS=lots");
+    EXPECT_EQ(bad.exit_code, 64);
+    EXPECT_EQ(bad.err, "brougham: error: BROUGHAM_THREADS=lots: must be an integer from 1 to "
+                       "1024\n");
+}
+
+TEST(RenderCommand, AMissingMeshIsNamedByItsObjectIndex) {
+    TempDir dir;
+    write_file(dir.path / "two.toml",
+               "[camera]\nposition = [0, 0, 4]\nlook_at = [0, 0, 0]\n[[object]]\nmesh = \"" + cube +
+                   "\"\n[[object]]\nmesh = \"gone.obj\"\n");
+    const ProcessResult run = run_brougham(dir, "render two.toml");
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_NE(run.err.find("two.toml:7:8: object.1.mesh: cannot open"), std::string::npos)
+        << run.err;
+}
+
 TEST(RenderCommand, UndefinedUsemtlWarnsWithItsLineAndIsAnErrorUnderStrict) {
     TempDir dir;
     write_file(dir.path / "m.obj", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nvt 0 0\nvt 1 1\n"

@@ -64,12 +64,12 @@ int run_bench(const BenchOptions& options) {
 
     RenderSettings settings;
     settings.rasterizer = options.rasterizer;
-    settings.threads = options.threads;
+    settings.threads = threads_to_use(options.threads);
     const FrameBenchmarkResult result =
         run_frame_benchmark(scene, assets, settings, options.repeat);
     const int threads = options.rasterizer == RasterizerKind::reference
                             ? 1
-                            : rasterizer_thread_count(options.threads);
+                            : rasterizer_thread_count(settings.threads);
 
     const raster::DrawStats& s = result.last_stats;
     nlohmann::ordered_json j;

@@ -154,6 +154,7 @@ std::string summary(const GoldenCheckRun& run) {
 int run_check(const CheckOptions& o) {
     const Stopwatch start;
     Console console(o.verbosity);
+    const int threads = threads_to_use(o.threads);
     if (o.accept_warnings && !o.update)
         throw UsageError("--accept-warnings: needs --update (it says which goldens --update may "
                          "replace)");
@@ -186,7 +187,7 @@ int run_check(const CheckOptions& o) {
     GoldenCheckOptions options;
     options.golden_dir = o.golden_dir;
     options.report_dir = o.report_dir;
-    options.threads = o.threads;
+    options.threads = threads;
     options.update = o.update;
     options.accept_warnings = o.accept_warnings;
     options.progress = [&console](std::size_t i, std::size_t total, const std::string& stem) {
@@ -205,7 +206,7 @@ int run_check(const CheckOptions& o) {
 
     ReportContext context;
     context.golden_dir = o.golden_dir;
-    context.threads = o.threads;
+    context.threads = options.threads;
     context.update = o.update;
     try {
         const fs::path page = write_check_report(run, context, o.report_dir);

@@ -279,10 +279,11 @@ FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan,
                             const SceneAssets& assets, const std::string& hash,
                             raster::DrawStats& stats, std::map<std::string, double>& ms,
                             Diagnostics& diagnostics, Console& console) {
-    RenderSettings settings;
-    settings.rasterizer = options.rasterizer;
-    settings.threads = options.threads;
-    SceneRenderer renderer(settings); // its threads and working memory serve every frame
+    RenderSettings requested;
+    requested.rasterizer = options.rasterizer;
+    requested.threads = threads_to_use(options.threads);
+    SceneRenderer renderer(requested); // its threads and working memory serve every frame
+    const RenderSettings& settings = renderer.settings();
     Framebuffer fb = make_framebuffer(scene);
     Image image; // reused by every frame
     FramesWritten result;
@@ -372,6 +373,7 @@ void check_arguments(const RenderOptions& options) {
         if (!options.frames.empty()) parse_frame_range(options.frames, 0);
         if (!options.shard.empty()) parse_shard(options.shard);
         if (!options.output.empty() && options.output != "-") check_frame_pattern(options.output);
+        (void)threads_to_use(options.threads); // BROUGHAM_THREADS, when set, must be valid
     } catch (const Error& e) {
         throw UsageError(e.what());
     }
@@ -401,7 +403,7 @@ int run_render(const RenderOptions& options) {
     ms["parse_load"] = start.elapsed_ms();
     const int threads = options.rasterizer == RasterizerKind::reference
                             ? 1
-                            : rasterizer_thread_count(options.threads);
+                            : rasterizer_thread_count(threads_to_use(options.threads));
     console.detail(loaded_text(scene, assets));
     console.detail("parse and load " + ms_text(ms["parse_load"]) + "; " +
                    (options.rasterizer == RasterizerKind::tiled ? "tiled" : "reference") +

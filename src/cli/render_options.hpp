@@ -4,6 +4,8 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <charconv>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_assets.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/usage_error.hpp"
 
 namespace brougham::cli {
 
@@ -22,6 +25,21 @@ inline void add_threads_option(CLI::App* sub, int& threads) {
                     "this process may use, within its cgroup's CPU quota)")
         ->type_name("N")
         ->check(integer_from(1, 1024));
+}
+
+// The threads to ask for: --threads when given, else BROUGHAM_THREADS when set (an integer from
+// 1 to 1024; anything else is a usage error naming the variable), else 0, which the library
+// reads as default_thread_count() (the CPUs this process may use, within its cgroup's quota).
+inline int threads_to_use(int option) {
+    if (option > 0) return option;
+    const char* text = std::getenv("BROUGHAM_THREADS");
+    if (!text || !*text) return 0;
+    const std::string value = text;
+    int threads = 0;
+    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), threads);
+    if (ec != std::errc() || end != value.data() + value.size() || threads < 1 || threads > 1024)
+        throw UsageError("BROUGHAM_THREADS=" + value + ": must be an integer from 1 to 1024");
+    return threads;
 }
 
 inline void add_size_options(CLI::App* sub, int& width, int& height) {

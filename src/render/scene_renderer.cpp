@@ -1,13 +1,18 @@
 #include "brougham/render/scene_renderer.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
+#include <tbb/task_arena.h>
 
 #include "brougham/assets/mesh_bounds.hpp"
+#include "brougham/core/cpu_quota.hpp"
 #include "brougham/core/stopwatch.hpp"
 #include "brougham/math/transform.hpp"
 #include "brougham/raster/reference_rasterizer.hpp"
@@ -210,8 +215,15 @@ raster::FaceCull face_cull_of(CullMode mode) {
     return raster::FaceCull::back;
 }
 
+int default_thread_count() {
+    const int cpus = tbb::this_task_arena::max_concurrency(); // the affinity mask's CPUs
+    const std::optional<double> quota = cgroup_cpu_limit();
+    if (!quota) return cpus;
+    return std::clamp(int(std::ceil(*quota - 1e-9)), 1, cpus);
+}
+
 int rasterizer_thread_count(int requested) {
-    return raster::TiledRasterizer(requested).threads();
+    return requested > 0 ? raster::TiledRasterizer(requested).threads() : default_thread_count();
 }
 
 Framebuffer make_framebuffer(const Scene& scene) {
@@ -220,8 +232,9 @@ Framebuffer make_framebuffer(const Scene& scene) {
 
 SceneRenderer::SceneRenderer(const RenderSettings& settings)
     : settings_(settings) {
+    if (settings_.threads <= 0) settings_.threads = default_thread_count();
     if (settings.rasterizer == RasterizerKind::tiled)
-        tiled_ = std::make_unique<raster::TiledRasterizer>(settings.threads);
+        tiled_ = std::make_unique<raster::TiledRasterizer>(settings_.threads);
 }
 
 SceneRenderer::~SceneRenderer() = default;

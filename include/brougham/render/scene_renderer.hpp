@@ -22,7 +22,7 @@ enum class ShadingOverride {
 
 struct RenderSettings {
     RasterizerKind rasterizer = RasterizerKind::tiled;
-    int threads = 0; // tiled only; 0 = the hardware thread count
+    int threads = 0; // tiled only; ≤ 0 = default_thread_count()
     ShadingOverride shading = ShadingOverride::none;
 };
 
@@ -40,7 +40,13 @@ inline glm::mat4 world_from_object_of(const SceneObject& object, const ObjectAss
     return object.transform.world_from_object() * loaded.object_from_mesh;
 }
 
-// The threads the tiled rasterizer uses when asked for `requested` (≤ 0: all cores).
+// The threads a render uses when not told: the CPUs the process may run on (its affinity
+// mask, as TBB counts them), lowered to its cgroup's CPU quota rounded up (core/cpu_quota.hpp),
+// so a container given 2 CPUs on a 64-core host draws with 2 threads, not 64. At least 1. The
+// image does not depend on it (docs/design.md §3).
+int default_thread_count();
+
+// The threads the tiled rasterizer uses when asked for `requested` (≤ 0: default_thread_count).
 int rasterizer_thread_count(int requested);
 
 // The framebuffer size the scene asks for (after any --width/--height override was applied
@@ -61,6 +67,7 @@ public:
     SceneRenderer(SceneRenderer&&) noexcept;
     SceneRenderer& operator=(SceneRenderer&&) noexcept;
 
+    // The settings it draws with, `threads` resolved (default_thread_count() for ≤ 0).
     const RenderSettings& settings() const { return settings_; }
     // The tiled rasterizer it keeps, for draws with other shaders (the uv and barycentric
     // views); null when the settings ask for the reference rasterizer.
