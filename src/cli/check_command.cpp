@@ -8,13 +8,16 @@
 
 #include "brougham/core/atomic_file.hpp"
 #include "brougham/core/diagnostics.hpp"
+#include "brougham/core/file_ledger.hpp"
 #include "brougham/core/stopwatch.hpp"
 #include "brougham/golden/check_report.hpp"
 #include "brougham/golden/ci_environment.hpp"
 #include "brougham/golden/golden_check.hpp"
+#include "brougham/golden/golden_folder.hpp"
 #include "cli/command.hpp"
 #include "cli/console.hpp"
 #include "cli/render_options.hpp"
+#include "cli/stop_signals.hpp"
 #include "cli/usage_error.hpp"
 
 namespace brougham::cli {
@@ -35,6 +38,7 @@ struct CheckOptions {
     bool recursive = false;
     int threads = 0;
     Verbosity verbosity = Verbosity::normal;
+    std::uint64_t memory_limit = 0; // 0: default_memory_limit()
 };
 
 constexpr const char* footer =
@@ -43,7 +47,7 @@ constexpr const char* footer =
   4 FILE ERROR (a scene that cannot be rendered, an unreadable golden, a golden
   folder that does not exist, a report folder that cannot be written, two scenes
   that would share a golden), 64 usage error (and --update on a CI server),
-  130 stopped by Ctrl-C.
+  128+N stopped by signal N (130 Ctrl-C, 143 SIGTERM; no report written).
 Goldens: DIR/<stem>.png and DIR/<stem>.exr; a scene with [test] frames = [...] is
 checked at each listed frame as `render --frames` draws it, against DIR/<stem>.<frame>.png
 (and .exr), each frame its own case in the report. [test] format = "exr" makes the EXR
@@ -169,6 +173,11 @@ int run_check(const CheckOptions& o) {
     std::error_code ec;
     if (fs::exists(o.report_dir, ec) && same_folder(o.report_dir, o.golden_dir))
         throw UsageError("--report " + o.report_dir.string() + ": must not be the golden folder");
+    // Nor inside it or any other golden folder (golden/golden_folder.hpp).
+    if (const auto golden = golden_folder_containing(o.report_dir / "index.html", o.golden_dir))
+        throw UsageError("--report " + o.report_dir.string() +
+                         ": refusing to write into the golden-image folder '" + golden->string() +
+                         "'");
     std::vector<fs::path> scenes;
     bool created = false;
     try {
@@ -176,6 +185,8 @@ int run_check(const CheckOptions& o) {
         check_golden_names_are_distinct(scenes);
         created = prepare_golden_folder(o.golden_dir, o.update);
         prepare_report_folder(o.report_dir);
+        // --update marks the folder it writes goldens to, so every command knows it for one.
+        if (o.update) mark_golden_folder(o.golden_dir);
     } catch (const Error& e) {
         console.error(e.what());
         return exit_file_error;
@@ -183,6 +194,8 @@ int run_check(const CheckOptions& o) {
     if (created)
         console.line("check: created the golden folder " + o.golden_dir.string() + " (with its " +
                      golden_marker_name + " marker)");
+    FileLedger ledger;
+    const StopSignals signals;
 
     GoldenCheckOptions options;
     options.golden_dir = o.golden_dir;
@@ -190,6 +203,9 @@ int run_check(const CheckOptions& o) {
     options.threads = threads;
     options.update = o.update;
     options.accept_warnings = o.accept_warnings;
+    options.ledger = &ledger;
+    options.memory_limit = o.memory_limit;
+    options.stop = &stop_flag();
     options.progress = [&console](std::size_t i, std::size_t total, const std::string& stem) {
         if (i < total)
             console.progress("[" + std::to_string(i + 1) + "/" + std::to_string(total) + "] " +
@@ -198,7 +214,14 @@ int run_check(const CheckOptions& o) {
             console.end_progress();
     };
     options.on_case = [&console](const SceneCheck& s) { print_case_lines(s, console); };
-    const GoldenCheckRun run = run_golden_check(scenes, options);
+    GoldenCheckRun run;
+    try {
+        run = run_golden_check(scenes, options);
+    } catch (const StopRequested& stop) {
+        console.end_progress();
+        die_by_signal(stop.signal, "stopped by " + signal_name(stop.signal) +
+                                       "; no report written (the previous one, if any, is kept)");
+    }
 
     for (const fs::path& orphan : run.orphans)
         console.line("orphan: " + orphan.string() +
@@ -209,6 +232,8 @@ int run_check(const CheckOptions& o) {
     context.threads = options.threads;
     context.update = o.update;
     try {
+        for (const char* name : {"index.html", "junit.xml"})
+            ledger.check_output(o.report_dir / name, (o.report_dir / name).string());
         const fs::path page = write_check_report(run, context, o.report_dir);
         console.line("check: " + summary(run) + "; report " + page.string() + " (" +
                      seconds_text(start.elapsed_seconds()) + ")");
@@ -248,6 +273,7 @@ Subcommand add_check_command(CLI::App& app) {
         ->capture_default_str();
     add_threads_option(sub, options->threads);
     add_verbosity_flags(sub, options->verbosity);
+    add_memory_limit_option(sub, options->memory_limit);
     sub->footer(footer);
     return {sub, [options] { return run_check(*options); }};
 }

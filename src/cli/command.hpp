@@ -30,7 +30,7 @@ inline constexpr const char* exit_codes_footer = R"(Exit codes:
   3    compare, check: size or channel MISMATCH
   4    compare, check: FILE ERROR (an image, scene or folder that cannot be read)
   64   usage error: an unknown command or option, a bad or missing argument
-  130  render, check: stopped by Ctrl-C (SIGINT) after the frame being written
-  128+N  killed by signal N (143 SIGTERM, 129 SIGHUP))";
+  128+N  stopped by signal N: 130 SIGINT (Ctrl-C), 143 SIGTERM, 129 SIGHUP; render and
+       check abandon the frame in progress, and every frame on disk is whole)";
 
 } // namespace brougham::cli

@@ -6,12 +6,16 @@
 #include <memory>
 #include <string>
 
+#include "brougham/core/allocation_budget.hpp"
 #include "brougham/core/diagnostics.hpp"
+#include "brougham/core/file_ledger.hpp"
+#include "brougham/golden/golden_folder.hpp"
 #include "brougham/golden/image_compare.hpp"
 #include "brougham/image/image_io.hpp"
 #include "cli/command.hpp"
 #include "cli/console.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/render_options.hpp"
 
 namespace brougham::cli {
 
@@ -24,6 +28,7 @@ struct CompareOptions {
     std::filesystem::path diff_path;
     bool json = false;
     Verbosity verbosity = Verbosity::normal;
+    std::uint64_t memory_limit = 0; // 0: default_memory_limit()
 };
 
 constexpr const char* decision_table = R"(Decision table (exit code: verdict):
@@ -108,10 +113,20 @@ int run_compare(const CompareOptions& o) {
     Console console(o.verbosity);
     CompareResult result;
     FloatImage new_image, reference;
+    // Both inputs read as every input is (regular files, bounded by the budget) and recorded,
+    // so that --diff can never name one of them.
+    FileLedger ledger;
+    AllocationBudget budget(o.memory_limit ? o.memory_limit : default_memory_limit());
+    Diagnostics guards;
+    guards.set_guards(&ledger, &budget);
     try {
-        new_image = read_image(o.new_path);
+        new_image = read_image(o.new_path, guards);
+        budget.reserve(new_image.values.size() * sizeof(float), FileLoc{o.new_path.string()},
+                       "the image");
         console.detail(describe_image(o.new_path, new_image));
-        reference = read_image(o.reference_path);
+        reference = read_image(o.reference_path, guards);
+        budget.reserve(reference.values.size() * sizeof(float), FileLoc{o.reference_path.string()},
+                       "the image");
         console.detail(describe_image(o.reference_path, reference));
         result = compare_images(new_image, reference, o.thresholds);
     } catch (const Error& e) {
@@ -125,6 +140,11 @@ int run_compare(const CompareOptions& o) {
     if (!o.diff_path.empty() && result.verdict != Verdict::file_error &&
         result.verdict != Verdict::mismatch) {
         try {
+            const std::string prefix = "--diff " + o.diff_path.string();
+            ledger.check_output(o.diff_path, prefix);
+            if (const auto golden = golden_folder_containing(o.diff_path))
+                throw Error(prefix + ": refusing to write into the golden-image folder '" +
+                            golden->string() + "'");
             HeatmapOptions heatmap;
             if (o.thresholds.hard_fail > 0) heatmap.full_scale = o.thresholds.hard_fail;
             heatmap.z_tolerance = o.thresholds.z_tolerance;
@@ -194,6 +214,7 @@ Subcommand add_compare_command(CLI::App& app) {
         ->type_name("FILE");
     sub->add_flag("--json", options->json, "Print the result as one JSON object");
     add_verbosity_flags(sub, options->verbosity);
+    add_memory_limit_option(sub, options->memory_limit);
     sub->footer(decision_table);
     return {sub, [options] { return run_compare(*options); }};
 }

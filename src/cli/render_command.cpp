@@ -1,6 +1,5 @@
 // `brougham render SCENE.toml [-o OUT] ...`: parse, load, draw, resolve, write.
 
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -11,9 +10,13 @@
 #include <nlohmann/json.hpp>
 
 #include "brougham/assets/mesh_cache.hpp"
+#include "brougham/core/allocation_budget.hpp"
+#include "brougham/core/file_ledger.hpp"
+#include "brougham/core/stop_request.hpp"
 #include "brougham/core/stopwatch.hpp"
 #include "brougham/frames/frame_render.hpp"
 #include "brougham/frames/frame_sequence.hpp"
+#include "brougham/golden/golden_folder.hpp"
 #include "brougham/image/image_io.hpp"
 #include "brougham/render/empty_frame.hpp"
 #include "brougham/render/memory_budget.hpp"
@@ -27,6 +30,7 @@
 #include "cli/console.hpp"
 #include "cli/render_options.hpp"
 #include "cli/stdout_output.hpp"
+#include "cli/stop_signals.hpp"
 #include "cli/usage_error.hpp"
 
 namespace brougham::cli {
@@ -47,6 +51,7 @@ struct RenderOptions {
     bool strict = false;
     bool stats = false;
     Verbosity verbosity = Verbosity::normal;
+    std::uint64_t memory_limit = 0; // 0: default_memory_limit()
 };
 
 constexpr const char* render_footer = R"(Output names:
@@ -61,8 +66,9 @@ then one summary line. -q prints errors only, -v adds what was loaded and stage 
 Exit code:
   0 the frames were written; 1 bad input (a scene, mesh or texture that cannot be used,
   an output that cannot be written, a warning under --strict); 64 a usage error (an
-  unknown option, a bad --frames, --shard or -o pattern); 130 stopped by Ctrl-C after
-  the frame being written (every frame on disk is whole).)";
+  unknown option, a bad --frames, --shard or -o pattern); 128+N stopped by signal N
+  (130 Ctrl-C, 143 SIGTERM, 129 SIGHUP): the frame in progress is abandoned, every frame
+  on disk is whole.)";
 
 void flush_warnings(Diagnostics& diagnostics, Console& console) {
     for (const std::string& w : diagnostics.take_warnings()) console.warning(w);
@@ -73,7 +79,9 @@ bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
     return std::filesystem::exists(a, ec) && std::filesystem::equivalent(a, b, ec);
 }
 
-// Refuses an output that would overwrite one of the render's inputs.
+// Refuses, before anything is loaded, an output that would overwrite the scene, a mesh or a
+// texture the scene names itself. (After loading, the ledger of every file read, MTL files and
+// their textures among them, is checked again: check_outputs_against.)
 void check_output_is_not_an_input(const std::filesystem::path& output, const Scene& scene) {
     if (same_file(output, scene.file))
         throw Error("-o " + output.string() + ": refusing to overwrite the scene file");
@@ -86,18 +94,13 @@ void check_output_is_not_an_input(const std::filesystem::path& output, const Sce
     }
 }
 
-// Refuses an output inside a golden-image folder: goldens change only through
-// `brougham check --update` (docs/design.md §5), never as a side effect of `render -o`. A folder
-// is a golden folder when it is named `golden_images` (the project's and the README's layout)
-// or holds a `.brougham-golden` marker file (for goldens kept under another name).
+// Refuses an output inside a golden-image folder or below one (golden/golden_folder.hpp):
+// goldens change only through `brougham check --update` (docs/design.md §5), never as a side
+// effect of `render -o`.
 void check_output_is_not_a_golden(const std::filesystem::path& output) {
-    std::error_code ec;
-    const std::filesystem::path folder =
-        std::filesystem::absolute(output, ec).lexically_normal().parent_path();
-    if (folder.filename() == "golden_images" ||
-        std::filesystem::exists(folder / ".brougham-golden", ec))
+    if (const auto folder = golden_folder_containing(output))
         throw Error("-o " + output.string() + ": refusing to write into the golden-image folder '" +
-                    folder.string() + "' (update goldens with `brougham check --update`)");
+                    folder->string() + "' (update goldens with `brougham check --update`)");
 }
 
 void print_stats_json(const RenderOptions& options, const Scene& scene, int threads,
@@ -128,29 +131,6 @@ void print_stats_json(const RenderOptions& options, const Scene& scene, int thre
     for (const auto& [name, value] : draw_stages) stages[name] = value;
     std::cout << j.dump() << std::endl;
 }
-
-// Set by SIGINT: the frame loop stops after the frame being written, so every frame on disk
-// is whole. (A signal handler can only reach a global; this is the command line's only one.)
-volatile std::sig_atomic_t interrupted = 0;
-extern "C" void on_interrupt(int) {
-    interrupted = 1;
-}
-
-// SIGINT goes to on_interrupt while this lives; the previous handler comes back however the
-// frame loop ends (an error under --strict included).
-class InterruptHandler {
-public:
-    InterruptHandler()
-        : previous_(std::signal(SIGINT, on_interrupt)) {
-        interrupted = 0;
-    }
-    ~InterruptHandler() { std::signal(SIGINT, previous_); }
-    InterruptHandler(const InterruptHandler&) = delete;
-    InterruptHandler& operator=(const InterruptHandler&) = delete;
-
-private:
-    void (*previous_)(int);
-};
 
 // Which frames a render draws and where each goes.
 struct FramePlan {
@@ -239,6 +219,37 @@ void check_outputs(const FramePlan& plan, const Scene& scene) {
     check_output_is_not_a_golden(first);
 }
 
+// Every output against every file the render has read (core/file_ledger.hpp): by identity, so a
+// hard link or another spelling of an input is refused too.
+void check_outputs_against(const FileLedger& ledger, const FramePlan& plan) {
+    if (plan.to_stdout) return;
+    for (const int frame : plan.frames) {
+        const std::filesystem::path output = plan.output_of(frame);
+        ledger.check_output(output, "-o " + output.string());
+    }
+}
+
+// With --resume, an existing frame is kept only when it decodes in full at the render's size;
+// a truncated, empty or wrong-sized file (a run killed mid-copy, another scene's frame) is
+// rendered again.
+bool frame_is_complete(const std::filesystem::path& output, const Scene& scene,
+                       Diagnostics& diagnostics) {
+    std::error_code ec;
+    if (!std::filesystem::exists(output, ec)) return false;
+    std::string why;
+    try {
+        const FloatImage image = read_image(output);
+        if (image.width == scene.image.width && image.height == scene.image.height) return true;
+        why = "it is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+              ", not " + std::to_string(scene.image.width) + "x" +
+              std::to_string(scene.image.height);
+    } catch (const Error& e) {
+        why = "it cannot be decoded (" + e.message() + ")";
+    }
+    diagnostics.warn(FileLoc{output.string()}, "--resume: " + why + "; rendering it again");
+    return false;
+}
+
 struct FramesWritten {
     std::size_t done = 0, skipped = 0; // done includes the skipped ones
     std::size_t redone = 0;            // on disk from another scene, rendered again (--resume)
@@ -262,9 +273,6 @@ std::string stale_output_reason(const std::filesystem::path& output, const std::
     return {};
 }
 
-// Draws, resolves and writes each planned frame with one renderer, stopping after the frame
-// being written when SIGINT arrives; phase times accumulate into `ms`. Says what it does on
-// `console`: the progress bar on a terminal, one line per frame off one (for a sequence).
 // Warns about a frame with no fragments, naming the likely cause (render/empty_frame.hpp);
 // under --strict the warning is an error.
 void warn_if_empty(const raster::DrawStats& frame_stats, const Scene& posed,
@@ -275,10 +283,15 @@ void warn_if_empty(const raster::DrawStats& frame_stats, const Scene& posed,
                          "nothing was drawn: " + empty_frame_cause(posed, assets, frame_stats));
 }
 
-FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan, const Scene& scene,
-                            const SceneAssets& assets, const std::string& hash,
-                            raster::DrawStats& stats, std::map<std::string, double>& ms,
-                            Diagnostics& diagnostics, Console& console) {
+// Draws, resolves and writes each planned frame with one renderer; phase times accumulate into
+// `ms`. A stop signal (stop_signals.hpp) is honoured between frames and between a frame's
+// stages by throwing StopRequested: the frame being drawn is abandoned, and every frame on disk
+// is whole. `result` counts the frames finished so far, for the message. Says what it does on
+// `console`: the progress bar on a terminal, one line per frame off one (for a sequence).
+void render_frames(const RenderOptions& options, const FramePlan& plan, const Scene& scene,
+                   const SceneAssets& assets, const std::string& hash, raster::DrawStats& stats,
+                   std::map<std::string, double>& ms, Diagnostics& diagnostics, Console& console,
+                   FramesWritten& result) {
     RenderSettings requested;
     requested.rasterizer = options.rasterizer;
     requested.threads = threads_to_use(options.threads);
@@ -286,7 +299,6 @@ FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan,
     const RenderSettings& settings = renderer.settings();
     Framebuffer fb = make_framebuffer(scene);
     Image image; // reused by every frame
-    FramesWritten result;
     ms["draw"] = ms["resolve"] = ms["write"] = 0;
     const std::size_t total = plan.frames.size();
     const bool per_frame_lines = total > 1 && !console.terminal();
@@ -295,13 +307,14 @@ FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan,
                std::to_string(total);
     };
 
-    const InterruptHandler interrupt_handler;
+    const StopFlag* stop = &stop_flag();
     if (total > 1) console.progress(progress_bar("frame", 0, total));
     for (const int frame : plan.frames) {
-        if (interrupted) break;
+        throw_if_stop_requested(stop);
         const std::filesystem::path output = plan.output_of(frame);
-        std::error_code ec;
-        if (options.resume && !plan.to_stdout && std::filesystem::exists(output, ec)) {
+        // --resume keeps a frame only when it decodes in full at the render's size and was
+        // drawn from this scene (its scene hash); anything else is rendered again.
+        if (options.resume && !plan.to_stdout && frame_is_complete(output, scene, diagnostics)) {
             const std::string stale = stale_output_reason(output, hash);
             if (stale.empty()) {
                 ++result.skipped;
@@ -315,17 +328,20 @@ FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan,
             ++result.redone;
             console.line("rendering " + output.string() + " again: " + stale);
         }
+        flush_warnings(diagnostics, console);
         Stopwatch phase, whole;
         raster::DrawStats frame_stats;
         const Scene posed =
             draw_frame(options.view, scene, assets, renderer, frame, fb, frame_stats);
         stats += frame_stats;
+        const double draw_ms = phase.lap_ms();
+        throw_if_stop_requested(stop); // the frame in progress is abandoned, nothing written
         warn_if_empty(frame_stats, posed, assets, frame, total > 1, diagnostics);
         flush_warnings(diagnostics, console);
-        const double draw_ms = phase.lap_ms();
         resolve_frame(fb, posed, image, settings.threads);
         image.metadata = frame_metadata(settings, hash);
         const double resolve_ms = phase.lap_ms();
+        throw_if_stop_requested(stop);
         const WriteSummary frame_written =
             plan.to_stdout ? write_to_stdout([&](const std::filesystem::path& file) {
                 return write_view(options.view, posed, assets, fb, image, file);
@@ -345,7 +361,6 @@ FramesWritten render_frames(const RenderOptions& options, const FramePlan& plan,
         if (total > 1) console.progress(progress_bar("frame", result.done, total));
     }
     console.end_progress();
-    return result;
 }
 
 // "render: 60 frames written to out/ in 3.2 s", with the frames --resume kept.
@@ -385,6 +400,10 @@ int run_render(const RenderOptions& options) {
     Console console(options.verbosity);
     std::map<std::string, double> ms;
     Diagnostics diagnostics(options.strict);
+    FileLedger ledger;
+    AllocationBudget budget(options.memory_limit ? options.memory_limit : default_memory_limit());
+    diagnostics.set_guards(&ledger, &budget);
+    const StopSignals signals;
 
     Scene scene = parse_scene_file(options.scene, diagnostics, options.overrides);
     flush_warnings(diagnostics, console);
@@ -394,32 +413,37 @@ int run_render(const RenderOptions& options) {
     const FramePlan plan = plan_frames(options, scene);
     check_outputs(plan, scene);
     // Before any mesh or framebuffer is allocated (docs/robustness.md).
-    check_memory_budget(scene);
+    check_memory_budget(scene, budget);
 
-    MeshCache cache;
-    const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
-    check_view_attributes(options.view, scene, assets, diagnostics);
-    flush_warnings(diagnostics, console);
-    ms["parse_load"] = start.elapsed_ms();
-    const int threads = options.rasterizer == RasterizerKind::reference
-                            ? 1
-                            : rasterizer_thread_count(threads_to_use(options.threads));
-    console.detail(loaded_text(scene, assets));
-    console.detail("parse and load " + ms_text(ms["parse_load"]) + "; " +
-                   (options.rasterizer == RasterizerKind::tiled ? "tiled" : "reference") +
-                   " rasterizer, " + std::to_string(threads) + " thread(s)");
+    FramesWritten result;
+    try {
+        MeshCache cache;
+        const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
+        check_view_attributes(options.view, scene, assets, diagnostics);
+        flush_warnings(diagnostics, console);
+        check_outputs_against(ledger, plan);
+        ms["parse_load"] = start.elapsed_ms();
+        const int threads = options.rasterizer == RasterizerKind::reference
+                                ? 1
+                                : rasterizer_thread_count(threads_to_use(options.threads));
+        console.detail(loaded_text(scene, assets));
+        console.detail("parse and load " + ms_text(ms["parse_load"]) + "; " +
+                       (options.rasterizer == RasterizerKind::tiled ? "tiled" : "reference") +
+                       " rasterizer, " + std::to_string(threads) + " thread(s)");
 
-    const std::string hash = scene_hash(scene, options.overrides, options.view);
-    raster::DrawStats stats;
-    const FramesWritten result =
-        render_frames(options, plan, scene, assets, hash, stats, ms, diagnostics, console);
-    ms["total"] = start.elapsed_ms();
-    if (options.stats)
-        print_stats_json(options, scene, threads, stats, result.written.nan_components, ms);
-    if (interrupted) {
-        console.error("interrupted after " + std::to_string(result.done - result.skipped) +
-                      " frame(s); every frame written is complete");
-        return 130;
+        const std::string hash = scene_hash(scene, options.overrides, options.view);
+        raster::DrawStats stats;
+        render_frames(options, plan, scene, assets, hash, stats, ms, diagnostics, console, result);
+        flush_warnings(diagnostics, console);
+        ms["total"] = start.elapsed_ms();
+        if (options.stats)
+            print_stats_json(options, scene, threads, stats, result.written.nan_components, ms);
+    } catch (const StopRequested& stop) {
+        console.end_progress();
+        flush_warnings(diagnostics, console);
+        die_by_signal(stop.signal, "stopped by " + signal_name(stop.signal) + " after " +
+                                       std::to_string(result.done - result.skipped) +
+                                       " frame(s); every frame written is complete");
     }
     console.line(render_summary(plan, result, start.elapsed_seconds()));
     return 0;
@@ -459,8 +483,10 @@ Subcommand add_render_command(CLI::App& app) {
                     "Render every n-th frame of the range starting at the i-th: i/n")
         ->type_name("i/n");
     sub->add_flag("--resume", options->resume,
-                  "Skip frames already on disk, but render again those another scene drew (their "
-                  "scene hash differs)");
+                  "Skip frames already written in full from this scene; a truncated or "
+                  "wrong-sized one, or one another scene drew (its scene hash differs), is "
+                  "rendered again");
+    add_memory_limit_option(sub, options->memory_limit);
     sub->add_flag("--strict", options->strict, "Treat warnings as errors");
     sub->add_flag("--stats", options->stats, "Print one JSON line of counts and timings");
     add_verbosity_flags(sub, options->verbosity);

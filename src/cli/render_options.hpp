@@ -5,10 +5,13 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <cstdlib>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "brougham/core/allocation_budget.hpp"
 #include "brougham/image/image.hpp"
 #include "brougham/render/scene_renderer.hpp"
 #include "brougham/scene/animation.hpp"
@@ -56,6 +59,23 @@ inline void add_rasterizer_option(CLI::App* sub, RasterizerKind& rasterizer) {
     add_choice_option(sub, "--rasterizer", rasterizer,
                       {{"tiled", RasterizerKind::tiled}, {"reference", RasterizerKind::reference}},
                       "rasterizer", "tiled (default, parallel) or reference (the scalar oracle)");
+}
+
+// --memory-limit SIZE (2G, 512M, 1.5GiB, bytes): the memory budget of the command
+// (core/allocation_budget.hpp); 0 keeps the default, the smaller of 8 GiB and the cgroup's.
+inline void add_memory_limit_option(CLI::App* sub, std::uint64_t& limit) {
+    sub->add_option_function<std::string>(
+           "--memory-limit",
+           [&limit](const std::string& text) {
+               const auto bytes = parse_memory_size(text);
+               if (!bytes)
+                   throw CLI::ValidationError("--memory-limit",
+                                              "'" + text + "' is not a size (e.g. 2G, 512M)");
+               limit = *bytes;
+           },
+           "Memory budget for what the input asks for (default: the smaller of 8G and the "
+           "cgroup's memory.max)")
+        ->type_name("SIZE");
 }
 
 inline void add_set_option(CLI::App* sub, std::vector<std::string>& overrides) {

@@ -28,7 +28,8 @@
 //   - in the golden folder, only under `update`: each failing or missing golden (and, with
 //     `accept_warnings`, each WARNING one) is rewritten with the new render, in its format (its
 //     comparison then counts as PASS, `written` is set and `replaced` keeps what it replaced).
-// Every write is atomic (atomic_file.hpp). Nothing else is created or removed.
+// Every write is atomic (atomic_file.hpp). Nothing else is created or removed, and nothing
+// that is an input of the run (options.ledger) is written over or removed.
 //
 // An *orphan* is a .png/.exr file in the golden folder that no check of a scene file (*.toml)
 // in any folder the checked scenes come from would compare: for a scene without `[test]
@@ -45,6 +46,8 @@
 #include <string>
 #include <vector>
 
+#include "brougham/core/file_ledger.hpp"
+#include "brougham/core/stop_request.hpp"
 #include "brougham/golden/image_compare.hpp"
 #include "brougham/scene/scene.hpp"
 
@@ -102,6 +105,12 @@ struct GoldenCheckOptions {
     int threads = 0;                  // rasterizer threads, 0 = all cores
     bool update = false;              // rewrite failing and missing goldens
     bool accept_warnings = false;     // with update: WARNING goldens too
+    // The command's ledger (core/file_ledger.hpp; may be null): every file a scene reads and
+    // every golden is recorded in it, and no report file or golden is written over an input
+    // (a golden only over itself, under `update`), nor read back as another scene's input.
+    FileLedger* ledger = nullptr;
+    std::uint64_t memory_limit = 0; // per scene (core/allocation_budget.hpp); 0: the default
+    const StopFlag* stop = nullptr; // polled between cases: StopRequested ends the run
     // Called before each scene (index in [0, total)) and once more with index == total.
     std::function<void(std::size_t index, std::size_t total, const std::string& stem)> progress;
     // Called with each case as soon as it is done (before the next scene starts).
@@ -137,9 +146,6 @@ void check_golden_names_are_distinct(const std::vector<std::filesystem::path>& s
 // is created with its `.brougham-golden` marker, which makes `render -o` refuse to write into
 // it. Returns true when it created the folder.
 bool prepare_golden_folder(const std::filesystem::path& golden_dir, bool create);
-
-// The name of the marker file that marks a golden folder.
-inline constexpr const char* golden_marker_name = ".brougham-golden";
 
 // The tolerances a scene's `[test]` table asks for, on top of the compare defaults.
 CompareThresholds thresholds_for(const GoldenTolerances& test);

@@ -27,6 +27,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "brougham/core/diagnostics.hpp"
 #include "brougham/image/image.hpp"
 #include "brougham/image/srgb.hpp"
 
@@ -93,8 +94,11 @@ struct FloatImage {
 };
 
 // Reads the first subimage of any file OpenImageIO can read. Throws Error("<path>: <reason>")
-// when it cannot (missing, unreadable, corrupt, unknown format).
+// when it cannot (missing, not a regular file, unreadable, corrupt, unknown format). The file
+// is read as every input is (core/file_ledger.hpp, read_input): with `guards`, it is recorded
+// in their ledger as "an input image" and its pixels must fit their memory budget.
 FloatImage read_image(const std::filesystem::path& path);
+FloatImage read_image(const std::filesystem::path& path, const Diagnostics& guards);
 
 // Loads the OpenImageIO plugin now, as the first EXR write, texture or image read would (and
 // throws that call's Error when it cannot), so a caller that times its work can keep the
