@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <CLI/CLI.hpp>
+
 #include "brougham/assets/mesh_cache.hpp"
 #include "brougham/core/stopwatch.hpp"
 #include "brougham/frames/frame_benchmark.hpp"

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "brougham/core/atomic_file.hpp"
 #include "brougham/core/diagnostics.hpp"
 #include "brougham/core/file_ledger.hpp"

@@ -5,9 +5,12 @@
 // "brougham: error: ..." with exit code 64 for a UsageError (usage_error.hpp) and 1 for any
 // other error.
 
-#include <CLI/CLI.hpp>
-
 #include <functional>
+#include <string>
+
+namespace CLI {
+class App; // only pointed to here: the files that build the command line include CLI11
+} // namespace CLI
 
 namespace brougham::cli {
 

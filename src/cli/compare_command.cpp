@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "brougham/core/allocation_budget.hpp"
 #include "brougham/core/diagnostics.hpp"
 #include "brougham/core/file_ledger.hpp"

@@ -14,16 +14,13 @@
 // the destructor, so the terminal never keeps a half line (an error thrown mid-run unwinds
 // through the destructor before main prints it). Off a terminal there is no progress line.
 
+#include <cstddef>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 namespace brougham::cli {
 
+// What a command prints; -q and -v set it (add_verbosity_flags, option_checks.hpp).
 enum class Verbosity { quiet, normal, verbose };
-
-// -q/--quiet and -v/--verbose on a subcommand (they exclude each other).
-void add_verbosity_flags(CLI::App* sub, Verbosity& verbosity);
 
 class Console {
 public:

@@ -88,4 +88,15 @@ std::string unknown_choice(const std::string& value, const std::vector<std::stri
            "known: " + known + ")";
 }
 
+void add_verbosity_flags(CLI::App* sub, Verbosity& verbosity) {
+    CLI::Option* quiet = sub->add_flag_callback(
+        "-q,--quiet", [&verbosity] { verbosity = Verbosity::quiet; },
+        "Print errors only (no progress, per-item lines, summary or warnings)");
+    CLI::Option* verbose = sub->add_flag_callback(
+        "-v,--verbose", [&verbosity] { verbosity = Verbosity::verbose; },
+        "Also print what was loaded and how long each stage took");
+    quiet->excludes(verbose);
+    verbose->excludes(quiet);
+}
+
 } // namespace brougham::cli

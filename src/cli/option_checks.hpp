@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "cli/console.hpp"
+
 namespace brougham::cli {
 
 // An integer in [lo, hi]: "must be an integer from 1 to 16384 (got '0')".
@@ -49,5 +51,8 @@ CLI::Option* add_choice_option(CLI::App* sub, const std::string& name, Enum& tar
         [names, what](std::string& value) { return unknown_choice(value, names, what); }, ""));
     return option;
 }
+
+// -q/--quiet and -v/--verbose on a subcommand (they exclude each other).
+void add_verbosity_flags(CLI::App* sub, Verbosity& verbosity);
 
 } // namespace brougham::cli

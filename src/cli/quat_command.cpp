@@ -15,6 +15,8 @@
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
+#include <CLI/CLI.hpp>
+
 #include "brougham/core/diagnostics.hpp"
 #include "brougham/math/euler.hpp"
 #include "brougham/math/quaternion.hpp"

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <CLI/CLI.hpp>
+
 #include "brougham/assets/mesh_cache.hpp"
 #include "brougham/core/allocation_budget.hpp"
 #include "brougham/core/file_ledger.hpp"

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "brougham/core/nearest_key.hpp"
 
 namespace brougham::cli {

@@ -7,7 +7,10 @@
 #include <stdexcept>
 #include <string>
 
-#include <CLI/CLI.hpp>
+namespace CLI {
+class App; // CLI11 is included only where the command line is built or its errors described
+class ParseError;
+} // namespace CLI
 
 namespace brougham::cli {
 
