@@ -251,3 +251,19 @@ TEST(EverydayOutputs, DashWritesThePngToStdoutAndEveryOutputCarriesItsProvenance
             << name;
     }
 }
+
+TEST(EverydayOutputs, CheckReportShowsWhatMadeTheGoldenAndTheNewImage) {
+    TempDir dir;
+    write_file(dir.path / "s.toml", scene(1));
+    ASSERT_EQ(run_brougham(dir, "check s.toml --golden goldens --update --report r").exit_code, 0);
+    // Another scene of the same name: the golden's hash is not the new image's.
+    write_file(dir.path / "s.toml",
+               scene(1, "position = [0, 1, 4]\nlook_at = [0, 0, 0]", "[0.5, 0.5, 0.5]"));
+    EXPECT_EQ(run_brougham(dir, "check s.toml --golden goldens --report r").exit_code, 2);
+    const std::string page = read_file(dir.path / "r" / "index.html");
+    EXPECT_NE(page.find("golden made by"), std::string::npos);
+    EXPECT_NE(page.find("new made by"), std::string::npos);
+    EXPECT_NE(page.find(" · tiled rasterizer · "), std::string::npos);
+    EXPECT_NE(page.find("the golden was drawn from another version of the scene"),
+              std::string::npos);
+}
