@@ -63,14 +63,27 @@ struct Expected {
     std::optional<std::string> err; // the whole of stderr; nullopt: the caller checks it
 };
 
-// Runs `arguments` in `dir`; checks the exit code, stderr and that no file's bytes changed.
+// stderr without the summary line a command that ran ends with ("render: 1 frame written to
+// o.png in 0.03 s", "check: 1 scene: …"): it carries a time, and the cases here are about the
+// messages before it.
+std::string messages(const std::string& err) {
+    const std::size_t last = err.rfind('\n', err.size() >= 2 ? err.size() - 2 : 0);
+    const std::size_t start = last == std::string::npos ? 0 : last + 1;
+    const std::string line = err.substr(start);
+    for (const char* command : {"render: ", "check: ", "compare: "})
+        if (line.starts_with(command)) return err.substr(0, start);
+    return err;
+}
+
+// Runs `arguments` in `dir`; checks the exit code, stderr (its messages) and that no file's
+// bytes changed.
 ProcessResult expect_case(const TempDir& dir, const std::string& arguments,
                           const Expected& expected) {
     const auto before = snapshot(dir.path);
     const ProcessResult run = run_brougham(dir, arguments);
     EXPECT_EQ(run.exit_code, expected.exit_code) << arguments << "\n" << run.err;
     if (expected.err) {
-        EXPECT_EQ(run.err, *expected.err) << arguments;
+        EXPECT_EQ(messages(run.err), *expected.err) << arguments;
     }
     const auto after = snapshot(dir.path);
     for (const auto& [name, bytes] : before) {
@@ -192,13 +205,15 @@ TEST(HostileOutputs, CheckNeverWritesAReportFileOverASceneInput) {
     write_file(dir.path / "s.toml",
                scene_text(cube, "material = { texture = 'report/s.new.png' }\n"));
     const ProcessResult run =
-        expect_case(dir, "check s.toml --golden goldens --report report", {4, ""});
+        expect_case(dir, "check s.toml --golden goldens --report report", {4, std::nullopt});
+    // The case's line on stderr (check's per-scene lines are messages, not data).
     EXPECT_EQ(
         count_lines_starting(
-            run.out,
+            run.err,
             "FILE ERROR  s: report/s.new.png: refusing to overwrite a texture the scene uses"),
         1)
-        << run.out;
+        << run.err;
+    EXPECT_EQ(run.out, "");
 }
 
 TEST(HostileOutputs, AReportFileOfOneSceneIsNeverReadAsAnotherScenesTexture) {
@@ -276,11 +291,11 @@ TEST(HostileFiles, AGoldenThatIsAFifoIsThatScenesFileError) {
     ASSERT_EQ(::mkfifo((dir.path / "goldens" / "s.png").c_str(), 0644), 0);
     write_file(dir.path / "s.toml", scene_text(cube));
     const ProcessResult run =
-        expect_case(dir, "check s.toml --golden goldens --report report", {4, ""});
-    EXPECT_EQ(count_lines_starting(run.out, "FILE ERROR  s: "), 1) << run.out;
-    EXPECT_NE(run.out.find("s.png: cannot read the image: it is a FIFO, not a regular file"),
+        expect_case(dir, "check s.toml --golden goldens --report report", {4, std::nullopt});
+    EXPECT_EQ(count_lines_starting(run.err, "FILE ERROR  s: "), 1) << run.err;
+    EXPECT_NE(run.err.find("s.png: cannot read the image: it is a FIFO, not a regular file"),
               std::string::npos)
-        << run.out;
+        << run.err;
 }
 
 // ---- Memory: refused before it is allocated --------------------------------------------------
@@ -353,8 +368,8 @@ TEST(HostileParsers, DeepTomlNestingIsALocatedErrorNotAStackOverflow) {
     const ProcessResult run =
         run_brougham(dir, "check dotted.toml fine.toml --golden goldens --report report");
     EXPECT_EQ(run.exit_code, 4) << run.err;
-    EXPECT_EQ(count_lines_starting(run.out, "FILE ERROR  dotted: "), 1) << run.out;
-    EXPECT_EQ(count_lines_starting(run.out, "FAILURE  fine: "), 1) << run.out;
+    EXPECT_EQ(count_lines_starting(run.err, "FILE ERROR  dotted: "), 1) << run.err;
+    EXPECT_EQ(count_lines_starting(run.err, "FAILURE  fine: "), 1) << run.err;
     EXPECT_TRUE(fs::exists(dir.path / "report" / "index.html"));
 }
 
@@ -407,7 +422,10 @@ TEST(HostileBatch, SigtermAndSighupEndARenderByTheSignalLeavingNoTemporaryFile) 
             run_and_signal(dir, "render anim.toml -o out/f_%03d.png", signal, 1500);
         EXPECT_EQ(run.exit_code, 128 + signal) << run.err;
         EXPECT_EQ(count_lines_starting(run.err, "brougham: error: stopped by SIG"), 1) << run.err;
-        EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+        // Besides it, only the line of each frame finished before the signal (off a terminal
+        // every written frame says so).
+        const int frames_written = count_lines_starting(run.err, "wrote out/f_");
+        EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1 + frames_written) << run.err;
         for (const auto& entry : fs::directory_iterator(dir.path / "out"))
             EXPECT_FALSE(entry.path().filename().string().starts_with("."))
                 << "temporary file left: " << entry.path();

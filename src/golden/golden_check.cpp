@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <random>
 #include <set>
 #include <span>
@@ -18,6 +19,7 @@
 #include "brougham/core/diagnostics.hpp"
 #include "brougham/core/stopwatch.hpp"
 #include "brougham/frames/frame_render.hpp"
+#include "brougham/golden/golden_folder.hpp"
 #include "brougham/image/image_io.hpp"
 #include "brougham/render/memory_budget.hpp"
 #include "brougham/render/scene_renderer.hpp"
@@ -115,6 +117,7 @@ Image render_frame(const Scene& scene, const SceneAssets& assets, SceneRenderer&
 
 struct FrameContext {
     const Scene& scene;
+    const std::string& scene_hash; // for the new images' metadata, as `render` writes it
     const GoldenCheckOptions& options;
     const CompareThresholds& thresholds;
     const fs::path& scratch;
@@ -133,11 +136,14 @@ GoldenComparison compare_with_golden(const FrameContext& c, const fs::path& gold
     comparison.missing = missing;
     comparison.new_png = new_png;
     const FloatImage new_image = read_image(new_path);
+    comparison.new_metadata = read_image_metadata(new_path);
     if (missing) {
         comparison.result.verdict = Verdict::failure;
         comparison.result.width = new_image.width;
         comparison.result.height = new_image.height;
-        comparison.result.reason = "no golden (" + golden.string() + " or .exr)";
+        comparison.result.reason =
+            is_exr(golden) ? "no golden (" + golden.string() + ", as [test] format = \"exr\" asks)"
+                           : "no golden (" + golden.string() + " or .exr)";
     } else {
         FloatImage golden_image;
         try {
@@ -149,6 +155,7 @@ GoldenComparison compare_with_golden(const FrameContext& c, const fs::path& gold
             comparison.result.reason = e.what();
         }
         if (comparison.result.verdict != Verdict::file_error) {
+            comparison.golden_metadata = read_image_metadata(golden);
             comparison.result = compare_images(new_image, golden_image, c.thresholds);
             const std::string stem = golden.stem().string();
             comparison.golden_png = golden_display_png(golden_image, golden, c.scene.image.exposure,
@@ -159,17 +166,23 @@ GoldenComparison compare_with_golden(const FrameContext& c, const fs::path& gold
             } else {
                 HeatmapOptions heatmap;
                 if (c.thresholds.hard_fail > 0) heatmap.full_scale = c.thresholds.hard_fail;
+                heatmap.z_tolerance = c.thresholds.z_tolerance;
+                heatmap.z_relative = c.thresholds.z_relative;
                 const fs::path diff = c.scratch / (golden.filename().string() + ".diff.png");
                 write_heatmap(new_image, golden_image, diff, heatmap);
                 comparison.diff_png = file_bytes(diff);
             }
         }
     }
-    if (c.options.update && comparison.failed()) {
+    const bool accept = comparison.failed() || (c.options.accept_warnings &&
+                                                comparison.result.verdict == Verdict::warning);
+    if (c.options.update && accept) {
         write_output(c.options.ledger, golden, file_bytes(new_path), golden_role);
         comparison.written = true;
+        comparison.replaced = comparison.result;
         comparison.result = compare_images(new_image, new_image, c.thresholds);
         comparison.golden_png = new_png;
+        comparison.golden_metadata = comparison.new_metadata;
         c.run.written.push_back(golden);
     }
     return comparison;
@@ -208,7 +221,8 @@ void update_report_files(FileLedger* ledger, const fs::path& report, const std::
 
 void check_frame(const FrameContext& c, const SceneAssets& assets, const std::string& stem,
                  int frame, SceneCheck& check) {
-    const Image image = render_frame(c.scene, assets, c.renderer, frame);
+    Image image = render_frame(c.scene, assets, c.renderer, frame);
+    image.metadata = frame_metadata(c.renderer.settings(), c.scene_hash);
     check.width = image.width;
     check.height = image.height;
     const std::string base = golden_base_name(c.scene, stem, frame);
@@ -221,13 +235,16 @@ void check_frame(const FrameContext& c, const SceneAssets& assets, const std::st
     const fs::path golden_exr = c.options.golden_dir / (base + ".exr");
     std::vector<GoldenComparison> comparisons;
     const bool has_png = fs::exists(golden_png), has_exr = fs::exists(golden_exr);
-    if (has_png || !has_exr)
+    // The golden the scene must have: its [test] format's; a PNG one may be an EXR instead.
+    const bool wants_exr = c.scene.test.format == GoldenFormat::exr;
+    const bool missing_png = !wants_exr && !has_png && !has_exr;
+    if (has_png || missing_png)
         comparisons.push_back(
-            compare_with_golden(c, golden_png, scratch_png, new_png, frame, !has_png && !has_exr));
-    if (has_exr) {
+            compare_with_golden(c, golden_png, scratch_png, new_png, frame, missing_png));
+    if (has_exr || wants_exr) {
         write_image(image, scratch_exr);
         comparisons.push_back(
-            compare_with_golden(c, golden_exr, scratch_exr, new_png, frame, false));
+            compare_with_golden(c, golden_exr, scratch_exr, new_png, frame, !has_exr));
     }
     update_report_files(c.options.ledger, c.options.report_dir, base, scratch_png, scratch_exr,
                         comparisons);
@@ -249,20 +266,28 @@ void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options, 
         AllocationBudget budget(options.memory_limit ? options.memory_limit
                                                      : default_memory_limit());
         diagnostics.set_guards(options.ledger, &budget);
-        const Scene scene = parse_scene_file(scene_file, diagnostics);
+        Scene scene;
+        try {
+            scene = parse_scene_file(scene_file, diagnostics);
+        } catch (const Error&) {
+            first.scene_error = fs::is_regular_file(scene_file); // read, but does not parse
+            throw;
+        }
         first.thresholds = thresholds_for(scene.test);
-        first.custom_thresholds =
-            scene.test.fail || scene.test.fail_percent || scene.test.hard_fail || scene.test.warn;
+        first.custom_thresholds = scene.test.fail || scene.test.fail_percent ||
+                                  scene.test.hard_fail || scene.test.warn ||
+                                  scene.test.z_tolerance || scene.test.z_relative;
         check_memory_budget(scene, budget); // before any mesh or framebuffer is allocated
         const SceneAssets assets = load_scene_assets(scene, cache, diagnostics);
         first.warnings = diagnostics.warnings();
         RenderSettings settings;
         settings.threads = options.threads;
         SceneRenderer renderer(settings);
+        const std::string hash = scene_hash(scene, {}, View::shaded);
         Diagnostics golden_guards;
         golden_guards.set_guards(nullptr, &budget);
-        const FrameContext context{scene, options,  first.thresholds, scratch,
-                                   run,   renderer, golden_guards};
+        const FrameContext context{scene,   hash, options,  first.thresholds,
+                                   scratch, run,  renderer, golden_guards};
         bool is_first = true;
         for (int frame : checked_frames(scene)) {
             throw_if_stop_requested(options.stop);
@@ -282,12 +307,14 @@ void check_scene(const fs::path& scene_file, const GoldenCheckOptions& options, 
             }
             check.seconds = case_time.lap_ms() / 1000.0;
             run.scenes.push_back(std::move(check));
+            if (options.on_case) options.on_case(run.scenes.back());
         }
     } catch (const std::exception& e) {
         first.verdict = Verdict::file_error;
         first.error = e.what();
         first.seconds = case_time.elapsed_seconds();
         run.scenes.push_back(std::move(first));
+        if (options.on_case) options.on_case(run.scenes.back());
     }
 }
 
@@ -312,17 +339,36 @@ std::size_t GoldenCheckRun::scene_count() const {
     return count;
 }
 
-std::vector<fs::path> expand_scene_arguments(const std::vector<fs::path>& arguments) {
+std::vector<fs::path> expand_scene_arguments(const std::vector<fs::path>& arguments,
+                                             bool recursive) {
     std::vector<fs::path> scenes;
+    const auto is_scene = [](const fs::directory_entry& entry, std::error_code& ec) {
+        return entry.path().extension() == ".toml" && entry.is_regular_file(ec);
+    };
     for (const fs::path& argument : arguments) {
         std::error_code ec;
         if (fs::is_directory(argument, ec)) {
             std::vector<fs::path> found;
-            for (const fs::directory_entry& entry : fs::directory_iterator(argument, ec))
-                if (entry.path().extension() == ".toml" && entry.is_regular_file(ec))
-                    found.push_back(entry.path());
+            std::size_t below = 0; // scenes in sub-folders, when not searched
+            if (recursive) {
+                for (const fs::directory_entry& entry : fs::recursive_directory_iterator(
+                         argument, fs::directory_options::skip_permission_denied, ec))
+                    if (is_scene(entry, ec)) found.push_back(entry.path());
+            } else {
+                for (const fs::directory_entry& entry : fs::directory_iterator(argument, ec)) {
+                    if (is_scene(entry, ec)) found.push_back(entry.path());
+                    if (entry.is_directory(ec))
+                        for (const fs::directory_entry& inner : fs::recursive_directory_iterator(
+                                 entry.path(), fs::directory_options::skip_permission_denied, ec))
+                            below += is_scene(inner, ec);
+                }
+            }
             if (ec) throw Error(argument.string() + ": cannot list the folder: " + ec.message());
-            if (found.empty()) throw Error(argument.string() + ": no *.toml scenes in this folder");
+            if (found.empty())
+                throw Error(argument.string() + ": no *.toml scenes in this folder" +
+                            (below ? " (its sub-folders hold " + std::to_string(below) +
+                                         "; add --recursive to check them)"
+                                   : std::string()));
             std::sort(found.begin(), found.end());
             scenes.insert(scenes.end(), found.begin(), found.end());
         } else if (fs::exists(argument, ec)) {
@@ -334,12 +380,59 @@ std::vector<fs::path> expand_scene_arguments(const std::vector<fs::path>& argume
     return scenes;
 }
 
+void check_golden_names_are_distinct(const std::vector<fs::path>& scene_files) {
+    std::map<std::string, fs::path> owner; // golden base name → the scene that compares it
+    for (const fs::path& scene_file : scene_files) {
+        const std::string stem = scene_file.stem().string();
+        std::vector<std::string> names{stem};
+        try {
+            Diagnostics ignored;
+            const Scene scene = parse_scene_file(scene_file, ignored);
+            names.clear();
+            for (int frame : checked_frames(scene))
+                names.push_back(golden_base_name(scene, stem, frame));
+        } catch (const std::exception&) {
+        }
+        for (const std::string& name : names) {
+            const auto [at, inserted] = owner.emplace(name, scene_file);
+            if (inserted) continue;
+            std::error_code ec;
+            if (fs::equivalent(at->second, scene_file, ec)) break; // one scene named twice
+            throw Error(at->second.string() + " and " + scene_file.string() +
+                        " would share the golden '" + name +
+                        "' (rename one, or check them against separate --golden folders)");
+        }
+    }
+}
+
+bool prepare_golden_folder(const fs::path& golden_dir, bool create) {
+    std::error_code ec;
+    if (fs::is_directory(golden_dir, ec)) return false;
+    if (fs::exists(golden_dir, ec))
+        throw Error(golden_dir.string() + ": the golden folder is not a folder");
+    if (!create)
+        throw Error(golden_dir.string() +
+                    ": the golden folder does not exist (check --update creates it)");
+    const fs::path parent = fs::absolute(golden_dir, ec).lexically_normal().parent_path();
+    if (!fs::is_directory(parent, ec))
+        throw Error(golden_dir.string() +
+                    ": the golden folder does not exist, nor does its "
+                    "parent folder '" +
+                    parent.string() + "' (check the path; --update creates only the last folder)");
+    if (!fs::create_directory(golden_dir, ec) && ec)
+        throw Error(golden_dir.string() + ": cannot create the golden folder: " + ec.message());
+    mark_golden_folder(golden_dir);
+    return true;
+}
+
 CompareThresholds thresholds_for(const GoldenTolerances& test) {
     CompareThresholds t;
     if (test.fail) t.fail = *test.fail;
     if (test.fail_percent) t.fail_percent = *test.fail_percent;
     if (test.hard_fail) t.hard_fail = *test.hard_fail;
     if (test.warn) t.warn = *test.warn;
+    if (test.z_tolerance) t.z_tolerance = *test.z_tolerance;
+    if (test.z_relative) t.z_relative = *test.z_relative;
     return t;
 }
 
@@ -405,6 +498,9 @@ GoldenCheckRun run_golden_check(const std::vector<fs::path>& scene_files,
     GoldenCheckRun run;
     ScratchFolder scratch;
     MeshCache cache;
+    // Every comparison reads images through the OpenImageIO module: load it now, so the first
+    // case's time is its own work, not the process's start-up.
+    load_image_plugin();
     for (std::size_t i = 0; i < scene_files.size(); ++i) {
         throw_if_stop_requested(options.stop);
         if (options.progress) options.progress(i, scene_files.size(), scene_files[i].stem());

@@ -82,6 +82,10 @@ void write_oiio_float_image(const FloatImage& image, const std::filesystem::path
     oiio_plugin::functions().write_float_image(image, path);
 }
 
+ImageMetadata read_oiio_metadata(const std::filesystem::path& path) {
+    return oiio_plugin::functions().read_metadata(path);
+}
+
 } // namespace formats
 
 FloatImage read_image(const std::filesystem::path& path) {
@@ -93,6 +97,10 @@ FloatImage read_image(const std::filesystem::path& path, const Diagnostics& guar
     const AllocationBudget* budget = guards.budget();
     return oiio_plugin::functions().read_image(file.bytes, path,
                                                budget ? budget->left() : no_size_limit);
+}
+
+void load_image_plugin() {
+    (void)oiio_plugin::functions();
 }
 
 } // namespace brougham

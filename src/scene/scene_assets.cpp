@@ -28,7 +28,7 @@ SceneAssets load_scene_assets(const Scene& scene, MeshCache& cache, Diagnostics&
         } catch (const Error& error) {
             // The OBJ's own location first, then which object of the scene named it.
             throw Error(error.where(), error.message() + "; named by " + key + " at " +
-                                          object.mesh_where.to_string());
+                                           object.mesh_where.to_string());
         }
         if (object.fit) loaded.object_from_mesh = fit_matrix(*loaded.mesh);
         loaded.materials = resolve_object_materials(*loaded.mesh, object.material, object.where,
