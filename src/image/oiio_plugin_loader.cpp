@@ -119,6 +119,10 @@ void write_oiio_float_image(const FloatImage& image, const std::filesystem::path
     oiio_plugin::functions().write_float_image(image, path);
 }
 
+ImageMetadata read_oiio_metadata(const std::filesystem::path& path) {
+    return oiio_plugin::functions().read_metadata(path);
+}
+
 } // namespace formats
 
 FloatImage read_image(const std::filesystem::path& path) {
@@ -134,6 +138,10 @@ FloatImage read_image(const std::filesystem::path& path, const Diagnostics& guar
 
 std::filesystem::path image_plugin_path() {
     return oiio_plugin::loaded_path();
+}
+
+void load_image_plugin() {
+    (void)oiio_plugin::functions();
 }
 
 } // namespace brougham
