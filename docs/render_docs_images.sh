@@ -92,7 +92,7 @@ oiiotool "$@" --mosaic:pad=4 1x7 -o "$out/gimbal_contact_sheet.png"
 
 # docs/write-your-own-shader.md: the picture of examples/custom_shader, drawn by the example's own
 # program, built as the page says (and as tests/install/run_custom_shader.cmake does): against
-# brougham installed into a prefix. It is the example's golden image, byte for byte.
+# brougham installed into a prefix. It is the example's golden image, pixel for pixel.
 build=$(dirname "$brougham")
 cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
 cmake -S "$root/examples/custom_shader" -B "$tmp/custom_shader" -DCMAKE_BUILD_TYPE=Release \

@@ -43,6 +43,7 @@ step("check with BROUGHAM_PLUGIN_DIR naming a folder without the plugin" fail
      ${CMAKE_COMMAND} -E env BROUGHAM_PLUGIN_DIR=${WORK_DIR}/no_plugin ${check}
      --report ${WORK_DIR}/report_no_plugin)
 # The page's picture is the example's golden (docs/render_docs_images.sh draws it with the
-# example's program).
-step("docs/images/toon.png is the example's golden" pass ${CMAKE_COMMAND} -E compare_files
-     ${SOURCE_DIR}/docs/images/toon.png ${example}/golden_images/toon_torus.png)
+# example's program): every decoded value the same, whatever metadata each file carries.
+step("docs/images/toon.png is the example's golden" pass ${CMAKE_COMMAND} -E env
+     --unset=BROUGHAM_PLUGIN_DIR ${build}/my_brougham compare ${SOURCE_DIR}/docs/images/toon.png
+     ${example}/golden_images/toon_torus.png)
