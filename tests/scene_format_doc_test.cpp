@@ -80,7 +80,14 @@ TEST(SceneFormatDoc, EverySnippetRenders) {
     fs::create_directory_symlink(fs::path(BROUGHAM_SOURCE_DIR) / "scenes/meshes",
                                  dir.path / "meshes");
     int rendered = 0;
+    int for_programs = 0;
     for (const Snippet& snippet : snippets) {
+        // The page shows one material for a shader a program adds (the example's toon shader):
+        // the stock brougham cannot draw it, and examples/custom_shader's own check does.
+        if (snippet.text.find("shading = \"toon\"") != std::string::npos) {
+            ++for_programs;
+            continue;
+        }
         const std::vector<std::string> scenes = scenes_of(snippet.text);
         EXPECT_FALSE(scenes.empty()) << "scene-format.md:" << snippet.line << ": nothing to render";
         for (std::size_t i = 0; i < scenes.size(); ++i) {
@@ -98,4 +105,5 @@ TEST(SceneFormatDoc, EverySnippetRenders) {
         }
     }
     EXPECT_GE(rendered, 13); // 11 snippets, one of them three orientation forms
+    EXPECT_EQ(for_programs, 1);
 }
