@@ -576,4 +576,8 @@ Mesh load_obj_checked(const fs::path& file, Diagnostics& diagnostics) {
 
 } // namespace
 
+Mesh load_mesh(const fs::path& file, Diagnostics& diagnostics, NormalsMode normals) {
+    return with_normals(load_obj(file, diagnostics), normals);
+}
+
 } // namespace brougham

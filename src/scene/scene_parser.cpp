@@ -189,7 +189,8 @@ GoldenTolerances read_test(const TableReader& root,
     GoldenTolerances test;
     const auto table = root.subtable("test", "a [test] table");
     if (!table) return test;
-    table->allow_only({"fail", "fail_percent", "hard_fail", "warn", "frames"});
+    table->allow_only({"fail", "fail_percent", "hard_fail", "warn", "z_tolerance", "z_relative",
+                       "frames", "format"});
     test.fail = table->non_negative("fail");
     test.fail_percent = table->non_negative("fail_percent");
     if (test.fail_percent && *test.fail_percent > 100)
@@ -197,6 +198,12 @@ GoldenTolerances read_test(const TableReader& root,
                     "must be <= 100 (got " + format_number(*test.fail_percent) + ")");
     test.hard_fail = table->non_negative("hard_fail");
     test.warn = table->non_negative("warn");
+    test.z_tolerance = table->non_negative("z_tolerance");
+    test.z_relative = table->non_negative("z_relative");
+    test.format = table
+                      ->choice<GoldenFormat>(
+                          "format", {{"png", GoldenFormat::png}, {"exr", GoldenFormat::exr}})
+                      .value_or(GoldenFormat::png);
     if (const toml::node* node = table->find("frames")) {
         const toml::array* frames = node->as_array();
         if (!frames)
@@ -229,7 +236,8 @@ GoldenTolerances read_test(const TableReader& root,
 } // namespace
 
 Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
-                       Diagnostics& diagnostics, std::span<const std::string> overrides) {
+                       Diagnostics& diagnostics, std::span<const std::string> overrides,
+                       const ShaderCatalog& shaders) {
     const std::string name = file.string();
     text = strip_utf8_bom(text);
     if (text.size() > max_scene_file_bytes)
@@ -267,17 +275,17 @@ Scene parse_scene_text(std::string_view text, const std::filesystem::path& file,
     scene.image = read_image(root);
     scene.camera = read_camera(root);
     scene.lights = read_lights(root);
-    scene.objects = read_scene_objects(root, file.parent_path());
+    scene.objects = read_scene_objects(root, file.parent_path(), shaders);
     scene.animation = read_animation(root);
     scene.test = read_test(root, scene.animation);
     return scene;
 }
 
 Scene parse_scene_file(const std::filesystem::path& file, Diagnostics& diagnostics,
-                       std::span<const std::string> overrides) {
+                       std::span<const std::string> overrides, const ShaderCatalog& shaders) {
     const RegularFile text =
         read_input(file, "the scene file", "the scene file", diagnostics, max_scene_file_bytes);
-    return parse_scene_text(text.bytes, file, diagnostics, overrides);
+    return parse_scene_text(text.bytes, file, diagnostics, overrides, shaders);
 }
 
 } // namespace brougham

@@ -4,10 +4,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+
+#include "brougham/image/srgb.hpp"
 
 namespace brougham {
 
@@ -23,6 +26,11 @@ struct Aov {
     std::vector<float> values;         // pixel-major: values[pixel * channels.size() + c]
 };
 
+// Text attributes carried by an output file, in order: name → value. PNG holds each as a text
+// chunk (tEXt, or iTXt for a value that is not ASCII) right after IHDR, EXR as a string
+// attribute (image_io.hpp). Pixels never depend on them: a comparison decodes pixels only.
+using ImageMetadata = std::vector<std::pair<std::string, std::string>>;
+
 struct Image {
     int width = 0;
     int height = 0;
@@ -36,6 +44,10 @@ struct Image {
     glm::mat4 world_to_ndc{1.0f};
     std::string scene_path;
     float exposure = 0; // stops, applied before the sRGB encode of 8-bit outputs
+    // How 8-bit formats turn colour into codes: the image is sRGB-encoded after exposure; a
+    // data view (depth, normals, …) is raw, round(255·v), and carries exposure 0.
+    PixelEncoding encoding = PixelEncoding::srgb;
+    ImageMetadata metadata; // written into the file (see ImageMetadata)
 
     std::size_t pixel_count() const { return std::size_t(width) * std::size_t(height); }
 };
@@ -48,6 +60,7 @@ struct Rgb8Image {
     int height = 0;
     std::vector<std::uint8_t> bytes; // 3 per pixel
     std::size_t nan_components = 0;  // NaN colour components, written as 0
+    ImageMetadata metadata;          // written into the file, as Image's
 };
 
 } // namespace brougham

@@ -10,6 +10,10 @@
 // A frame (begin_frame, draws, end_frame) is drawn into one full-frame framebuffer — the
 // outputs' own, or one the rasterizer keeps — cleared to the background at its start and
 // resolved into the outputs at its end (raster/resolve.hpp, resolve_outputs).
+//
+// A rasterizer made with ReferenceRasterHooks (reference_hooks.hpp) runs a course exercise's
+// coverage or interpolation function in place of its own raster or pixel stage; without hooks
+// (the default) it runs only its own.
 
 #include <memory>
 #include <stdexcept>
@@ -23,12 +27,19 @@
 #include "brougham/raster/framebuffer.hpp"
 #include "brougham/raster/pixel_stage.hpp"
 #include "brougham/raster/primitive_stage.hpp"
+#include "brougham/raster/reference_hooks.hpp"
 #include "brougham/raster/vertex_stage.hpp"
 
 namespace brougham::raster {
 
 class ReferenceRasterizer {
 public:
+    ReferenceRasterizer() = default;
+    explicit ReferenceRasterizer(const ReferenceRasterHooks& hooks)
+        : hooks_(hooks) {}
+
+    const ReferenceRasterHooks& hooks() const { return hooks_; }
+
     // The frame interface of TiledRasterizer. begin_frame clears the frame's framebuffer to
     // spec.background; draws go straight into it; end_frame resolves it into the outputs on
     // the calling thread.
@@ -56,7 +67,11 @@ public:
         run_primitive_stage(vertices.data(), mesh.indices.data(), first, last, viewport, settings,
                             varyings_read_by(shader), stats, [&](const auto& tri) {
                                 Stopwatch raster_timer;
-                                rasterize(shader, tri, settings, target, stats);
+                                if (hooks_.any())
+                                    rasterize_with_hooks(hooks_, shader, tri, settings, target,
+                                                         stats);
+                                else
+                                    rasterize(shader, tri, settings, target, stats);
                                 ms_raster += raster_timer.lap_ms();
                             });
         stats.ms_clip_setup += timer.lap_ms() - ms_raster;
@@ -75,6 +90,7 @@ public:
     }
 
 private:
+    ReferenceRasterHooks hooks_;
     FrameSpec spec_;
     FrameOutputs outputs_;
     Framebuffer* frame_ = nullptr;     // the open frame's framebuffer

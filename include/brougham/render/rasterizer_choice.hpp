@@ -11,7 +11,8 @@
 namespace brougham {
 
 // Calls draw(rasterizer) with the rasterizer `renderer`'s settings chose and it keeps: the
-// tiled one (its threads and working memory) or the reference one (its framebuffer).
+// tiled one (its threads and working memory) or the reference one (its framebuffer, and the
+// settings' hooks, none by default).
 template <class Draw>
 void with_chosen_rasterizer(SceneRenderer& renderer, Draw&& draw) {
     if (raster::TiledRasterizer* tiled = renderer.tiled_rasterizer()) {
