@@ -33,7 +33,8 @@ int render_exercise(int argc, char** argv, const RenderSetup& setup) {
         brougham::SceneRenderer renderer(settings, setup.shaders);
         brougham::Framebuffer framebuffer = brougham::make_framebuffer(scene);
         brougham::Image image;
-        const brougham::FrameBuffers buffers{&framebuffer, &image};
+        brougham::Rgb8Image rgb8;
+        const brougham::FrameBuffers buffers{&framebuffer, &image, &rgb8}; // what any view needs
         brougham::raster::DrawStats stats;
         const brougham::Scene posed =
             brougham::draw_frame(setup.view, scene, assets, renderer, 0, buffers, stats);
