@@ -4,6 +4,7 @@
 
 #include "brougham/assets/mesh_loader.hpp"
 #include "brougham/assets/mesh_normals.hpp"
+#include "brougham/core/stopwatch.hpp"
 
 namespace brougham {
 
@@ -35,14 +36,29 @@ std::shared_ptr<const Mesh> MeshCache::load(const std::filesystem::path& file, N
     }
     const auto key = std::make_pair(mesh_file_key(file), resolved);
     if (auto found = variants_.find(key); found != variants_.end()) return found->second;
+    Stopwatch normals;
     auto variant = std::make_shared<const Mesh>(with_normals(*base, resolved));
+    normals_ms_ += normals.elapsed_ms();
     variants_.emplace(key, variant);
     return variant;
+}
+
+MeshLoadTimes MeshCache::load_times() const {
+    MeshLoadTimes sum;
+    for (const auto& [key, mesh] : meshes_) {
+        sum.read += mesh->load_ms.read;
+        sum.prepare += mesh->load_ms.prepare;
+        sum.parse += mesh->load_ms.parse;
+        sum.post += mesh->load_ms.post;
+    }
+    sum.post += normals_ms_;
+    return sum;
 }
 
 void MeshCache::clear() {
     meshes_.clear();
     variants_.clear();
+    normals_ms_ = 0;
 }
 
 } // namespace brougham

@@ -16,6 +16,7 @@
 
 #include "assets/obj_text.hpp"
 #include "brougham/core/file_ledger.hpp"
+#include "brougham/core/stopwatch.hpp"
 
 namespace brougham {
 namespace {
@@ -246,17 +247,20 @@ std::string with_file_lines(const std::string& message, const PreparedObjText& p
 // Parse: tinyobjloader's LoadObj on a stream of the prepared text (obj_text.hpp) of the bytes
 // read_input read (the same parser as ObjReader::ParseFromFile), with a material reader that
 // reads MTL files the same way and records where materials came from.
-ObjData parse_obj(const fs::path& file, const Diagnostics& diagnostics) {
+ObjData parse_obj(const fs::path& file, const Diagnostics& diagnostics, MeshLoadTimes& times) {
     const FileLoc where{file.string()};
     std::error_code ec;
     if (fs::is_directory(file, ec)) throw Error(where, "cannot open OBJ: it is a directory");
     if (!fs::exists(file, ec) && fs::symlink_status(file, ec).type() != fs::file_type::symlink)
         throw Error(where, "cannot open OBJ: no such file");
     PreparedObjText prepared;
+    Stopwatch step;
     {
         const RegularFile bytes = read_input(file, "OBJ", "a mesh the scene uses", diagnostics);
+        times.read = step.lap_ms();
         prepared = prepare_obj_text(bytes.bytes, file.string(), diagnostics.budget());
     } // the file's text is freed before tinyobjloader's arrays grow
+    times.prepare = step.lap_ms();
     std::istringstream stream(std::move(prepared.text));
     fs::path folder = file.parent_path();
     if (folder.empty()) folder = ".";
@@ -267,6 +271,7 @@ ObjData parse_obj(const fs::path& file, const Diagnostics& diagnostics) {
     const bool ok = tinyobj::LoadObj(&data.attrib, &data.shapes, &data.materials, &warn, &err,
                                      &stream, &material_reader, /*triangulate=*/true,
                                      /*default_vcols_fallback=*/false);
+    times.parse = step.lap_ms();
     if (!ok)
         throw Error(FileLoc{file.string(), prepared.file_line(line_in_message(err))},
                     "cannot parse OBJ: " + one_line(with_file_lines(err, prepared)));
@@ -555,7 +560,9 @@ namespace {
 
 Mesh load_obj_checked(const fs::path& file, Diagnostics& diagnostics) {
     const FileLoc where{file.string()};
-    const ObjData data = parse_obj(file, diagnostics);
+    MeshLoadTimes times;
+    const ObjData data = parse_obj(file, diagnostics, times);
+    Stopwatch post;
     const FaceCensus census = count_faces(data, file);
     const AttributeUse use = report_and_choose_attributes(data, census, where, diagnostics);
 
@@ -571,6 +578,8 @@ Mesh load_obj_checked(const fs::path& file, Diagnostics& diagnostics) {
     gather_attributes(data.attrib, welder.keys(), use, file, mesh);
     mesh.material_ranges = material_ranges_of(triangle_materials);
     if (mesh.indices.empty()) diagnostics.warn(where, "has no faces: the mesh is empty");
+    times.post = post.elapsed_ms();
+    mesh.load_ms = times;
     return mesh;
 }
 

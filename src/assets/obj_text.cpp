@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <string_view>
@@ -89,26 +90,29 @@ std::size_t ObjTextPass::corners_of(std::string_view rest, int line, int base,
         Corner corner;
         corner.column = base + int(i);
         for (int field = 0; field < 3; ++field) {
+            // A token runs to the next blank or '/'; it must be an optional sign and digits.
+            // The digits are read as they are scanned; past int's range only the scan goes on.
             const std::size_t start = i;
-            while (i < end && !blank(rest[i]) && rest[i] != '/') ++i;
-            const std::string_view token = rest.substr(start, i - start);
-            if (!token.empty()) {
-                std::string_view digits = token;
-                if (digits.front() == '+' || digits.front() == '-') digits.remove_prefix(1);
-                long long value = 0;
-                const auto [ptr, ec] =
-                    std::from_chars(digits.data(), digits.data() + digits.size(), value);
-                const bool whole = !digits.empty() && ptr == digits.data() + digits.size() &&
-                                   (ec == std::errc() || ec == std::errc::result_out_of_range);
-                if (!whole)
-                    fail(line, base + int(start),
-                         "index '" + std::string(token) + "' is not a whole number");
-                if (ec == std::errc::result_out_of_range || value > std::numeric_limits<int>::max())
-                    fail(line, base + int(start),
-                         "index " + std::string(token) + " is out of range (at most " +
-                             std::to_string(std::numeric_limits<int>::max()) + ")");
-                corner.index[std::size_t(field)] = token.front() == '-' ? -value : value;
+            const bool negative = i < end && rest[i] == '-';
+            if (i < end && (rest[i] == '+' || rest[i] == '-')) ++i;
+            const std::size_t digits = i;
+            std::int64_t value = 0;
+            constexpr std::int64_t int_max = std::numeric_limits<int>::max();
+            for (; i < end && unsigned(rest[i] - '0') < 10u; ++i)
+                if (value <= int_max) value = value * 10 + (rest[i] - '0');
+            const bool token_end = i >= end || blank(rest[i]) || rest[i] == '/';
+            const bool empty = i == start && token_end; // an absent index: "1//3"
+            if (!empty && !(i > digits && token_end)) {
+                while (i < end && !blank(rest[i]) && rest[i] != '/') ++i;
+                fail(line, base + int(start),
+                     "index '" + std::string(rest.substr(start, i - start)) +
+                         "' is not a whole number");
             }
+            if (value > int_max)
+                fail(line, base + int(start),
+                     "index " + std::string(rest.substr(start, i - start)) +
+                         " is out of range (at most " + std::to_string(int_max) + ")");
+            if (i > start) corner.index[std::size_t(field)] = negative ? -value : value;
             if (i >= end || rest[i] != '/') break;
             ++i; // '/'
         }
@@ -185,19 +189,39 @@ void ObjTextPass::splice_large_faces(PreparedObjText& prepared) {
     prepared.text = std::move(spliced);
 }
 
+// The end of the line that starts at `begin`: the first "\r" or "\n" from there, else the
+// text's end. Two memchr scans rather than find_first_of, which tests each character against
+// the set one by one.
+std::size_t line_end(std::string_view text, std::size_t begin) {
+    const char* first = text.data() + begin;
+    const std::size_t left = text.size() - begin;
+    const void* newline = std::memchr(first, '\n', left);
+    const std::size_t to_newline =
+        newline ? std::size_t(static_cast<const char*>(newline) - first) : left;
+    const void* carriage_return = std::memchr(first, '\r', to_newline);
+    return begin + (carriage_return
+                        ? std::size_t(static_cast<const char*>(carriage_return) - first)
+                        : to_newline);
+}
+
 PreparedObjText ObjTextPass::run() {
     PreparedObjText prepared;
     std::string& out = prepared.text;
     out.reserve(text_.size());
     std::map<std::string, std::size_t> index;
     const std::string_view text = text_;
+    // Lines pass through unchanged in runs: `kept_from` is where the run not yet copied to `out`
+    // starts, and only a line that changes (or the end) copies the run before it.
+    std::size_t kept_from = text.starts_with("\xEF\xBB\xBF") ? 3 : 0; // a UTF-8 byte order mark
+    const auto copy_kept_run = [&](std::size_t until) {
+        out.append(text.substr(kept_from, until - kept_from));
+    };
     int line_number = 0;
-    std::size_t begin = text.starts_with("\xEF\xBB\xBF") ? 3 : 0; // a UTF-8 byte order mark
+    std::size_t begin = kept_from;
     while (begin < text.size()) {
         // Split the line as tinyobjloader's safeGetline does: at "\n", "\r" or "\r\n".
         ++line_number;
-        std::size_t end = text.find_first_of("\r\n", begin);
-        if (end == std::string_view::npos) end = text.size();
+        const std::size_t end = line_end(text, begin);
         std::size_t next = end;
         if (next < text.size())
             next += text[next] == '\r' && next + 1 < text.size() && text[next + 1] == '\n' ? 2 : 1;
@@ -235,14 +259,20 @@ PreparedObjText ObjTextPass::run() {
                 std::vector<Corner> corners;
                 corners.reserve(count);
                 corners_of(token.substr(2), line_number, int(first) + 3, &corners);
+                copy_kept_run(line_begin);
+                kept_from = next;
                 large_.push_back(
                     {out.size(), line_number, std::string(breaks), std::move(corners), counts_});
                 continue; // its triangles are spliced in here at the end
             }
         }
         if (skin_weight || smoothing_group) {
+            copy_kept_run(line_begin);
+            kept_from = next;
             out += breaks;
         } else if (token.starts_with("usemtl")) {
+            copy_kept_run(line_begin);
+            kept_from = next;
             // The name as tinyobjloader's parseString reads it.
             std::size_t name_begin = 6;
             while (name_begin < token.size() && blank(token[name_begin])) ++name_begin;
@@ -255,11 +285,9 @@ PreparedObjText ObjTextPass::run() {
             out += "s ";
             out += std::to_string(k);
             out += breaks;
-        } else {
-            out += line;
-            out += breaks;
         }
     }
+    copy_kept_run(text.size());
     splice_large_faces(prepared);
     return prepared;
 }

@@ -107,6 +107,11 @@ void check_output_is_not_a_golden(const std::filesystem::path& output) {
                     folder->string() + "' (update goldens with `brougham check --update`)");
 }
 
+// One JSON line: the frame's settings and DrawStats counts, then "ms": parse_load (everything
+// before the first frame: the scene, its meshes and textures) with the meshes' own steps in it
+// (mesh_read, mesh_prepare, obj_parse: tinyobjloader's parse, mesh_post: validation, welding and
+// normals; assets/mesh.hpp, MeshLoadTimes), the frames' draw, resolve and write, the draw's
+// stages (vertex, clip_setup, binning, raster, shadow) and the total.
 void print_stats_json(const RenderOptions& options, const Scene& scene, int threads,
                       const raster::DrawStats& s, std::size_t nan_components,
                       const std::map<std::string, double>& ms) {
@@ -438,6 +443,11 @@ int run_render(const RenderOptions& options, const ShaderRegistry& shaders) {
         flush_warnings(diagnostics, console);
         check_outputs_against(ledger, plan);
         ms["parse_load"] = start.elapsed_ms();
+        const MeshLoadTimes load = cache.load_times();
+        ms["mesh_read"] = load.read;
+        ms["mesh_prepare"] = load.prepare;
+        ms["obj_parse"] = load.parse;
+        ms["mesh_post"] = load.post;
         const int threads = options.rasterizer == RasterizerKind::reference
                                 ? 1
                                 : rasterizer_thread_count(threads_to_use(options.threads));

@@ -41,8 +41,18 @@ struct MaterialRange {
     int material = -1;
 };
 
+// How long a mesh took to load, by step, in milliseconds (`render --stats`); all 0 for a mesh
+// not loaded from a file.
+struct MeshLoadTimes {
+    double read = 0;    // the file's bytes (read_input, core/file_ledger.hpp)
+    double prepare = 0; // brougham's text pass: index checks, large polygons (obj_text.hpp)
+    double parse = 0;   // tinyobjloader's LoadObj of the prepared text
+    double post = 0;    // validation, welding, attributes, materials, normals
+};
+
 struct Mesh {
     std::filesystem::path path; // where it was loaded from (for messages)
+    MeshLoadTimes load_ms;
 
     std::vector<glm::vec3> positions;   // object space
     std::vector<glm::vec3> normals;     // object space, not necessarily unit; may be empty

@@ -36,11 +36,14 @@ public:
                                      Diagnostics& diagnostics);
 
     std::size_t files_loaded() const { return meshes_.size(); } // distinct files parsed
+    // The steps' times of every file loaded, summed; `post` includes the normal variants made.
+    MeshLoadTimes load_times() const;
     void clear();
 
 private:
     std::map<std::filesystem::path, std::shared_ptr<const Mesh>> meshes_;
     std::map<std::pair<std::filesystem::path, NormalsMode>, std::shared_ptr<const Mesh>> variants_;
+    double normals_ms_ = 0; // making the variants
 };
 
 } // namespace brougham
