@@ -23,6 +23,7 @@ void ReferenceRasterizer::begin_frame(const FrameSpec& spec, const FrameOutputs&
 void ReferenceRasterizer::end_frame(DrawStats& stats) {
     if (!frame_) throw std::logic_error("ReferenceRasterizer::end_frame: no frame begun");
     Stopwatch timer;
+    const IeeeFloatScope ieee;
     const std::size_t nans = resolve_outputs(*frame_, outputs_, 1);
     finish_outputs(spec_, outputs_, nans);
     stats.ms_resolve += timer.lap_ms();

@@ -14,6 +14,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "brougham/core/float_environment.hpp"
 #include "brougham/image/srgb.hpp"
 
 namespace brougham {
@@ -299,6 +300,7 @@ std::size_t resolve_outputs(const Framebuffer& fb, const FrameOutputs& outputs, 
     const int bands = (fb.height() + rows_per_band - 1) / rows_per_band;
     std::atomic<std::size_t> nans{0};
     const auto band = [&](int b) {
+        const IeeeFloatScope ieee;
         const TileRect rows{0, b * rows_per_band, fb.width() - 1,
                             std::min(fb.height(), (b + 1) * rows_per_band) - 1};
         nans += resolve_tile(samples, rows, outputs);

@@ -61,6 +61,7 @@ void TiledRasterizer::run_pass(bool last, DrawStats& stats) {
     std::atomic<std::size_t> nans{0};
     std::atomic<std::int64_t> raster_ns{0}, resolve_ns{0};
     tbb::parallel_for(0, frame_.grid.tile_count(), [&](int tile) {
+        const IeeeFloatScope ieee;
         const TileRect rect = frame_.grid.rect(tile);
         const bool first = !frame_.drawn[std::size_t(tile)];
         std::uint64_t triangles = 0;

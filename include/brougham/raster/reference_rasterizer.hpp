@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "brougham/assets/mesh.hpp"
+#include "brougham/core/float_environment.hpp"
 #include "brougham/core/stopwatch.hpp"
 #include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/draw_stats.hpp"
@@ -55,6 +56,7 @@ public:
     template <Shader S>
     void draw(const Mesh& mesh, const S& shader, const DrawSettings& settings, Framebuffer& fb,
               DrawStats& stats) const {
+        const IeeeFloatScope ieee; // core/float_environment.hpp
         Stopwatch timer;
         std::vector<ClipVertexOf<S>> vertices(mesh.vertex_count());
         run_vertex_stage(shader, mesh, 0, mesh.vertex_count(), vertices.data());

@@ -46,6 +46,7 @@
 
 #include "brougham/assets/mesh.hpp"
 #include "brougham/core/stopwatch.hpp"
+#include "brougham/core/float_environment.hpp"
 #include "brougham/raster/detail/frame_arena.hpp"
 #include "brougham/raster/detail/tile_grid.hpp"
 #include "brougham/raster/detail/tile_raster.hpp"
@@ -173,6 +174,7 @@ private:
         tbb::parallel_for(
             std::size_t(0), (vertex_count + vertices_per_chunk - 1) / vertices_per_chunk,
             [&](std::size_t chunk) {
+                const IeeeFloatScope ieee;
                 const std::size_t begin = chunk * vertices_per_chunk;
                 const std::size_t end = std::min(vertex_count, begin + vertices_per_chunk);
                 run_vertex_stage(shader, mesh, begin, end, vertices.data());
@@ -200,6 +202,7 @@ private:
             std::array<RangeRecord*, ranges_per_batch> ranges{};
             for (std::size_t r = 0; r < batch_ranges; ++r) ranges[r] = &frame_arena_.next_range();
             tbb::parallel_for(std::size_t(0), batch_ranges, [&](std::size_t r) {
+                const IeeeFloatScope ieee;
                 RangeRecord& range = *ranges[r];
                 const std::size_t first = draw_first + (batch + r) * triangles_per_range;
                 const std::size_t last = std::min(draw_last, first + triangles_per_range);
@@ -214,6 +217,7 @@ private:
             stats.ms_clip_setup += timer.lap_ms();
 
             tbb::parallel_for(std::size_t(0), batch_ranges, [&](std::size_t r) {
+                const IeeeFloatScope ieee;
                 RangeRecord& range = *ranges[r];
                 const SetupTriangle<N>* triangles = range.triangles<SetupTriangle<N>>();
                 range.bins.build(frame_.grid, range.size(), [&](std::uint32_t t, auto&& box) {
