@@ -6,6 +6,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED) # the JSON that --json, --stats and bench print
 find_package(TBB REQUIRED)
 find_package(ZLIB REQUIRED) # PNG deflate (src/image/png_encoder.cpp)
+find_package(hwy REQUIRED)  # Highway: SIMD kernels dispatched at run time (raster/simd_target.hpp)
 find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIOConfig.cmake names /usr/include/opencv4 and fails without OpenCV's
 # headers, so OpenImageIO (and stb, which has no CMake config) come through pkg-config.

@@ -34,7 +34,7 @@ target_compile_options(brougham_core PUBLIC -ffp-contract=off -fno-math-errno -f
 target_link_libraries(brougham_core
   PUBLIC glm::glm TBB::tbb
   PRIVATE $<BUILD_INTERFACE:brougham_warnings> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-          PkgConfig::STB ZLIB::ZLIB ${CMAKE_DL_LIBS})
+          PkgConfig::STB ZLIB::ZLIB hwy::hwy ${CMAKE_DL_LIBS})
 
 # The OpenImageIO plugin (src/image/oiio_plugin.hpp): a module loaded on first use, so
 # a process that never touches EXR, textures or compare never loads OpenImageIO's ~260

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "brougham/raster/detail/block_coverage.hpp"
+#include "brougham/raster/detail/deferred_kernels.hpp"
 #include "brougham/raster/detail/tile_grid.hpp"
 #include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/pixel_stage.hpp"
@@ -121,17 +122,9 @@ template <int N>
 void depth_in_tile_1x(const SetupTriangle<N>& tri, std::uint32_t id, const TileRect& tile,
                       const RenderTarget& target, std::uint32_t* winners,
                       std::uint64_t& fragments) {
-    for_each_covered_span_1x(tri, tile, target.width, [&](int x0, int y, std::uint32_t covered) {
-        float depth[span_lanes];
-        const std::uint32_t passed =
-            test_span_depth_1x(tri, x0, y, covered, target, fragments, depth);
-        const std::size_t first = target.pixel(x0, y);
-        for (int i = 0; i < span_lanes; ++i)
-            if (passed & (1u << i)) {
-                target.depths[first + std::size_t(i)] = depth[i];
-                winners[first + std::size_t(i)] = id;
-            }
-    });
+    const DepthPassTriangle pass{TriangleEdges::of(tri), tri.depth, tri.reference_x(),
+                                 tri.reference_y(), tri.min_x, tri.min_y, tri.max_x, tri.max_y};
+    depth_pass_1x(pass, id, tile, target, winners, fragments); // deferred_kernels.hpp
 }
 
 template <Shader S, int N>
@@ -142,17 +135,20 @@ void shade_won_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, std::uin
     const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
     // Spans on the tile's span grid, as the first pass made them.
     const int first_x = tile.x0 + ((x_lo - tile.x0) / span_lanes) * span_lanes;
-    for (int y = y_lo; y <= y_hi; ++y)
+    // Whole spans: the last may reach past x_hi, never past the tile's storage row.
+    const int count = (x_hi - first_x + span_lanes) / span_lanes * span_lanes;
+    for (int y = y_lo; y <= y_hi; ++y) {
+        const std::uint64_t row = won_in_row(winners + target.pixel(first_x, y), id, count);
+        if (row == 0) continue;
         for (int x0 = first_x; x0 <= x_hi; x0 += span_lanes) {
-            const std::size_t first = target.pixel(x0, y);
-            std::uint32_t won = 0;
-            for (int i = 0; i < span_lanes; ++i)
-                won |= std::uint32_t(winners[first + std::size_t(i)] == id) << i;
+            const std::uint32_t won =
+                std::uint32_t(row >> (x0 - first_x)) & ((1u << span_lanes) - 1u);
             if (won == 0) continue;
             SpanColors out;
             shade_span_lanes_1x(shader, tri, x0, y, won, out);
             write_span_1x(x0, y, out, nullptr, settings.object_id, target);
         }
+    }
 }
 
 // One triangle inside one tile (inclusive pixel bounds), at any sample count.

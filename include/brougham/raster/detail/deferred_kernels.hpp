@@ -1,0 +1,44 @@
+#pragma once
+// The two loops of deferred shading at 1× (raster/detail/tile_raster.hpp) that touch every
+// pixel of a triangle's box, as SIMD kernels at the widest width the CPU has
+// (raster/simd_target.hpp; Highway's per-target compilation in deferred_kernels.cpp):
+//
+//   depth_pass_1x   the first pass for one triangle: coverage block by block, then per 8-pixel
+//                   block row the fragments counted, overdraw incremented, depth tested at the
+//                   pixel centres and, where nearer, the depth and the triangle's id written;
+//   won_in_row      the second pass's question for one row: which pixels did this id win?
+//
+// Both give the bits of the scalar loops they stand for (pixel_stage.hpp, test_span_depth_1x):
+// coverage stays the int64 edge arithmetic of block_coverage.hpp, and each lane's depth is
+// (a·dx + b·dy) + c with dx = (float(x) + 0.5) − rx, clamped by the compare-and-select that
+// std::max and std::min are (NaN stays NaN and never passes), with no FMA and no reduction.
+// Preconditions: the target is a tile's own storage (raster/detail/tile_samples.hpp), whose
+// rows hold the tile's whole 64-pixel width, so every 8-pixel block row on the tile's grid lies
+// in it (the lanes past the frame's edge are never covered, and are stored back unchanged).
+
+#include <cstdint>
+
+#include "brougham/raster/detail/block_coverage.hpp"
+#include "brougham/raster/detail/tile_grid.hpp"
+#include "brougham/raster/plane.hpp"
+#include "brougham/raster/render_target.hpp"
+
+namespace brougham::raster::detail {
+
+// What the first pass needs of a set-up triangle: its edges, its depth plane and its pixel box.
+struct DepthPassTriangle {
+    TriangleEdges edges;
+    Plane depth;
+    float reference_x = 0, reference_y = 0; // the planes' shared reference point
+    int min_x = 0, min_y = 0, max_x = 0, max_y = 0;
+};
+
+// The first pass of `tri` (the id `id`) inside `tile`: target's depths, overdraw and `winners`
+// (laid out as the target's pixels). Adds the covered pixels to `fragments`.
+void depth_pass_1x(const DepthPassTriangle& tri, std::uint32_t id, const TileRect& tile,
+                   const RenderTarget& target, std::uint32_t* winners, std::uint64_t& fragments);
+
+// Bit i set when winners[i] == id, for i in [0, count), count ≤ 64.
+std::uint64_t won_in_row(const std::uint32_t* winners, std::uint32_t id, int count);
+
+} // namespace brougham::raster::detail

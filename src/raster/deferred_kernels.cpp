@@ -1,0 +1,163 @@
+// deferred_kernels.hpp's kernels, compiled once per SIMD target by Highway: foreach_target.h
+// includes this file again for each target with HWY_NAMESPACE set to that target's namespace
+// and its instruction set enabled between HWY_BEFORE_NAMESPACE and HWY_AFTER_NAMESPACE only,
+// so no code outside those namespaces is compiled for a wider CPU than the baseline. The
+// exported functions at the end dispatch to the target chosen at run time (simd_target.hpp).
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "raster/deferred_kernels.cpp"
+#include <hwy/foreach_target.h> // must come before highway.h
+
+#include <hwy/highway.h>
+
+#include <algorithm>
+#include <cstdint>
+
+#include "brougham/raster/detail/deferred_kernels.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace brougham::raster::detail {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// At most 8 lanes: a coverage block row is 8 pixels (4 lanes twice on 128-bit targets).
+using FloatLanes = hn::CappedTag<float, coverage_block>;
+using UintLanes = hn::RebindToUnsigned<FloatLanes>;
+using IntLanes = hn::RebindToSigned<FloatLanes>;
+
+// Lane i's bit, 1 << i, for turning a row's coverage bits into a lane mask.
+alignas(32) constexpr std::uint32_t lane_bits[coverage_block] = {1, 2, 4, 8, 16, 32, 64, 128};
+
+int count_bits(std::uint32_t bits) {
+    int count = 0;
+    for (; bits != 0; bits &= bits - 1) ++count;
+    return count;
+}
+
+// One triangle's first pass, its values broadcast to lanes once.
+class RowDepthTest {
+public:
+    RowDepthTest(const DepthPassTriangle& tri, std::uint32_t id, const RenderTarget& target,
+                 std::uint32_t* winners)
+        : tri_(tri)
+        , target_(target)
+        , winners_(winners)
+        , a_(hn::Set(df_, tri.depth.a))
+        , c_(hn::Set(df_, tri.depth.c))
+        , rx_(hn::Set(df_, tri.reference_x))
+        , winner_(hn::Set(du_, id)) {}
+
+    // Pixels [bx, bx + 8) of row y, `covered` their coverage bits.
+    HWY_INLINE void row(int bx, int y, std::uint32_t covered) const {
+        const int lanes = int(hn::Lanes(df_));
+        const std::size_t first = target_.pixel(bx, y);
+        // b·dy is the same for every lane: formed once, as the scalar expression forms it.
+        const auto bdy = hn::Set(df_, tri_.depth.b * ((float(y) + 0.5f) - tri_.reference_y));
+        const auto zero = hn::Zero(df_), one = hn::Set(df_, 1.0f);
+        for (int i = 0; i < coverage_block; i += lanes) {
+            const std::uint32_t bits = (covered >> i) & ((1u << lanes) - 1u);
+            if (bits == 0) continue;
+            const auto covered_u = hn::TestBit(hn::Set(du_, bits), hn::Load(du_, lane_bits));
+            const std::size_t at = first + std::size_t(i);
+
+            std::uint32_t* overdraw = target_.overdraw + at;
+            hn::StoreU(hn::Sub(hn::LoadU(du_, overdraw), hn::VecFromMask(du_, covered_u)), du_,
+                       overdraw); // a true lane is all ones, −1: the count goes up by one
+
+            const auto cx = hn::Add(hn::ConvertTo(df_, hn::Iota(di_, bx + i)), hn::Set(df_, 0.5f));
+            auto depth = hn::Add(hn::Add(hn::Mul(a_, hn::Sub(cx, rx_)), bdy), c_);
+            depth = hn::IfThenElse(hn::Lt(depth, zero), zero, depth); // std::max(depth, 0)
+            depth = hn::IfThenElse(hn::Lt(one, depth), one, depth);   // std::min(depth, 1)
+            float* depths = target_.depths + at;
+            const auto old = hn::LoadU(df_, depths);
+            const auto passed = hn::And(hn::RebindMask(df_, covered_u), hn::Lt(depth, old));
+            hn::StoreU(hn::IfThenElse(passed, depth, old), df_, depths);
+            std::uint32_t* won = winners_ + at;
+            hn::StoreU(hn::IfThenElse(hn::RebindMask(du_, passed), winner_, hn::LoadU(du_, won)),
+                       du_, won);
+        }
+    }
+
+private:
+    using FloatVec = hn::Vec<FloatLanes>;
+    using UintVec = hn::Vec<UintLanes>;
+    FloatLanes df_;
+    UintLanes du_;
+    IntLanes di_;
+    const DepthPassTriangle& tri_;
+    const RenderTarget& target_;
+    std::uint32_t* winners_;
+    FloatVec a_, c_, rx_;
+    UintVec winner_;
+};
+
+void DepthPass1x(const DepthPassTriangle& tri, std::uint32_t id, const TileRect& tile,
+                 const RenderTarget& target, std::uint32_t* winners, std::uint64_t* fragments) {
+    constexpr int block = coverage_block;
+    const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
+    const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
+    const int first_bx = tile.x0 + ((x_lo - tile.x0) / block) * block;
+    const RowDepthTest test(tri, id, target, winners);
+    std::uint64_t count = 0;
+    for (int by = y_lo; by <= y_hi; by += block) {
+        const int rows = std::min(block, y_hi - by + 1);
+        for (int bx = first_bx; bx <= x_hi; bx += block) {
+            const int columns = std::min(block, target.width - bx);
+            const int first_column = std::max(x_lo - bx, 0);
+            const int last_column = std::min(x_hi - bx, columns - 1);
+            const BlockCoverage coverage =
+                tri.edges.classify(bx + first_column, by, bx + last_column, by + rows - 1);
+            if (coverage == BlockCoverage::none) continue;
+            const int width = last_column - first_column + 1;
+            const bool full = coverage == BlockCoverage::full;
+            const std::uint32_t full_row = ((1u << width) - 1u) << first_column;
+            const std::uint64_t mask =
+                full ? 0 : tri.edges.coverage_1x(bx, by, first_column, width, rows);
+            for (int row = 0; row < rows; ++row) {
+                const std::uint32_t bits =
+                    full ? full_row : std::uint32_t(mask >> (block * row)) & 0xFFu;
+                if (bits == 0) continue;
+                count += std::uint64_t(count_bits(bits));
+                test.row(bx, by + row, bits);
+            }
+        }
+    }
+    *fragments += count;
+}
+
+std::uint64_t WonInRow(const std::uint32_t* winners, std::uint32_t id, int count) {
+    const UintLanes du;
+    const int lanes = int(hn::Lanes(du));
+    const auto wanted = hn::Set(du, id);
+    std::uint64_t won = 0;
+    int i = 0;
+    for (; i + lanes <= count; i += lanes) {
+        std::uint8_t bits[8] = {};
+        hn::StoreMaskBits(du, hn::Eq(hn::LoadU(du, winners + i), wanted), bits);
+        won |= std::uint64_t(bits[0]) << i;
+    }
+    for (; i < count; ++i) won |= std::uint64_t(winners[i] == id) << i;
+    return won;
+}
+
+} // namespace HWY_NAMESPACE
+} // namespace brougham::raster::detail
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace brougham::raster::detail {
+
+HWY_EXPORT(DepthPass1x);
+HWY_EXPORT(WonInRow);
+
+void depth_pass_1x(const DepthPassTriangle& tri, std::uint32_t id, const TileRect& tile,
+                   const RenderTarget& target, std::uint32_t* winners, std::uint64_t& fragments) {
+    HWY_DYNAMIC_DISPATCH(DepthPass1x)(tri, id, tile, target, winners, &fragments);
+}
+
+std::uint64_t won_in_row(const std::uint32_t* winners, std::uint32_t id, int count) {
+    return HWY_DYNAMIC_DISPATCH(WonInRow)(winners, id, count);
+}
+
+} // namespace brougham::raster::detail
+#endif

@@ -1,0 +1,78 @@
+#include "brougham/raster/simd_target.hpp"
+
+#include <cctype>
+#include <cstdint>
+#include <stdexcept>
+
+#include <hwy/targets.h>
+
+namespace brougham::raster {
+namespace {
+
+std::string name_of(std::int64_t target) {
+#if HWY_ARCH_X86
+    switch (target) {
+    case HWY_EMU128:
+        return "scalar";
+    case HWY_AVX3:
+        return "avx512";
+    case HWY_AVX3_DL:
+        return "avx512-dl";
+    default:
+        break;
+    }
+#else
+    if (target == HWY_EMU128) return "scalar";
+#endif
+    std::string name = hwy::TargetName(target);
+    for (char& c : name) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return name;
+}
+
+// The targets compiled into this binary (HWY_TARGETS) that the CPU runs, best first: Highway
+// numbers better targets with lower bits.
+std::vector<std::int64_t> runnable_targets() {
+    std::vector<std::int64_t> targets;
+    for (std::int64_t left = HWY_TARGETS & hwy::SupportedTargets(); left != 0; left &= left - 1)
+        targets.push_back(left & -left);
+    return targets;
+}
+
+// What the CPU runs, whatever use_simd_target chose before.
+std::vector<std::int64_t> cpu_targets() {
+    hwy::SetSupportedTargetsForTest(0); // the CPU's own set
+    return runnable_targets();
+}
+
+} // namespace
+
+std::vector<std::string> available_simd_targets() {
+    const std::int64_t chosen = hwy::SupportedTargets();
+    std::vector<std::string> names;
+    for (const std::int64_t target : cpu_targets()) names.push_back(name_of(target));
+    hwy::SetSupportedTargetsForTest(chosen == hwy::SupportedTargets() ? 0 : chosen);
+    return names;
+}
+
+std::string simd_target_in_use() {
+    const std::vector<std::int64_t> targets = runnable_targets();
+    return targets.empty() ? "scalar" : name_of(targets.front());
+}
+
+void use_simd_target(std::string_view name) {
+    const std::vector<std::int64_t> targets = cpu_targets();
+    if (name.empty() || name == "best") return; // cpu_targets() restored the CPU's own set
+    std::string available;
+    for (const std::int64_t target : targets) {
+        if (name_of(target) == name) {
+            hwy::SetSupportedTargetsForTest(target);
+            return;
+        }
+        available += (available.empty() ? "" : ", ") + name_of(target);
+    }
+    throw std::invalid_argument("'" + std::string(name) +
+                                "' is not a SIMD target this build runs on this CPU (it has: " +
+                                available + ", or best)");
+}
+
+} // namespace brougham::raster
