@@ -8,6 +8,8 @@
 #include <cstring>
 #include <optional>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -16,6 +18,7 @@
 #include "brougham/assets/texture.hpp"
 #include "brougham/math/camera.hpp"
 #include "brougham/math/transform.hpp"
+#include "brougham/raster/simd_target.hpp"
 #include "brougham/shading/blinn_phong_shader.hpp"
 #include "brougham/shading/depth_shader.hpp"
 #include "brougham/shading/lambert_shader.hpp"
@@ -152,20 +155,28 @@ Framebuffer draw(Rasterizer&& rasterizer, const RandomScene& s) {
     return fb;
 }
 
-TEST(TiledRasterizerIdentity, MatchesReferenceBitForBitOnRandomScenes) {
+// The random scenes of seeds [first, last] through both rasterizers; `context` names the run.
+void expect_random_scenes_match(std::uint32_t first, std::uint32_t last,
+                                const std::string& context) {
     const raster::ReferenceRasterizer reference;
     raster::TiledRasterizer tiled(2);
-    for (std::uint32_t seed = 1; seed <= 240; ++seed) {
+    for (std::uint32_t seed = first; seed <= last; ++seed) {
         const RandomScene scene = make_scene(seed);
         const Framebuffer expected = draw(reference, scene);
         const Framebuffer got = draw(tiled, scene);
-        ASSERT_TRUE(same_bits(expected.colors(), got.colors())) << "colour differs, seed " << seed;
-        ASSERT_TRUE(same_bits(expected.depths(), got.depths())) << "depth differs, seed " << seed;
+        ASSERT_TRUE(same_bits(expected.colors(), got.colors()))
+            << "colour differs, seed " << seed << context;
+        ASSERT_TRUE(same_bits(expected.depths(), got.depths()))
+            << "depth differs, seed " << seed << context;
         ASSERT_TRUE(same_bits(expected.overdraw(), got.overdraw()))
-            << "overdraw differs, seed " << seed;
+            << "overdraw differs, seed " << seed << context;
         ASSERT_TRUE(same_bits(expected.object_ids(), got.object_ids()))
-            << "ids differ, seed " << seed;
+            << "ids differ, seed " << seed << context;
     }
+}
+
+TEST(TiledRasterizerIdentity, MatchesReferenceBitForBitOnRandomScenes) {
+    expect_random_scenes_match(1, 240, "");
 }
 
 // `S` with its varyings_read() and span form hidden: every plane is fitted and interpolated,
@@ -289,7 +300,7 @@ TEST(TiledRasterizerIdentity, ShadowMapsAndShadowedFramesMatchAcrossRasterizersA
 // rasterizer shades each run of non-discarding draws deferred, once per pixel after every depth
 // test, and a discarding draw at once, in between. Big soups overlap many times over, so most
 // tiles take the deferred path.
-TEST(TiledRasterizerIdentity, FramesMixingDeferredAndDiscardingDrawsMatchTheReference) {
+void expect_mixed_frames_match(std::uint32_t first, std::uint32_t last, const std::string& context) {
     // A cut-out: alpha 0 and 1 in a fine checker, so about half the fragments are discarded.
     std::vector<glm::vec4> texels(16 * 16);
     for (int i = 0; i < 16 * 16; ++i)
@@ -297,7 +308,7 @@ TEST(TiledRasterizerIdentity, FramesMixingDeferredAndDiscardingDrawsMatchTheRefe
     const Texture cut_out(16, 16, texels);
     raster::ReferenceRasterizer reference;
     raster::TiledRasterizer tiled(2);
-    for (std::uint32_t seed = 4000; seed < 4040; ++seed) {
+    for (std::uint32_t seed = first; seed <= last; ++seed) {
         RandomScene s = make_scene(seed);
         for (const glm::vec3& p : s.mesh.positions) s.mesh.uvs.push_back({p.x + p.z, p.y});
         const raster::FrameSpec spec{s.width, s.height, s.samples, {0.1f, 0.2f, 0.3f, 1.0f}};
@@ -326,11 +337,33 @@ TEST(TiledRasterizerIdentity, FramesMixingDeferredAndDiscardingDrawsMatchTheRefe
             else
                 draws(reference);
         }
-        ASSERT_TRUE(same_bits(expected.colors(), got.colors())) << "colour, seed " << seed;
-        ASSERT_TRUE(same_bits(expected.depths(), got.depths())) << "depth, seed " << seed;
-        ASSERT_TRUE(same_bits(expected.overdraw(), got.overdraw())) << "overdraw, seed " << seed;
-        ASSERT_TRUE(same_bits(expected.object_ids(), got.object_ids())) << "ids, seed " << seed;
+        ASSERT_TRUE(same_bits(expected.colors(), got.colors())) << "colour, seed " << seed << context;
+        ASSERT_TRUE(same_bits(expected.depths(), got.depths())) << "depth, seed " << seed << context;
+        ASSERT_TRUE(same_bits(expected.overdraw(), got.overdraw())) << "overdraw, seed " << seed << context;
+        ASSERT_TRUE(same_bits(expected.object_ids(), got.object_ids())) << "ids, seed " << seed << context;
     }
+}
+
+TEST(TiledRasterizerIdentity, FramesMixingDeferredAndDiscardingDrawsMatchTheReference) {
+    expect_mixed_frames_match(4000, 4039, "");
+}
+
+// The dispatched kernels (raster/simd_target.hpp) at every target this CPU runs, the scalar one
+// included: the same bits as the reference at each.
+TEST(TiledRasterizerIdentity, EverySimdTargetGivesTheReferenceBits) {
+    const std::vector<std::string> targets = raster::available_simd_targets();
+    ASSERT_FALSE(targets.empty());
+    EXPECT_EQ(targets.back(), "scalar") << "the scalar target is always there";
+    for (const std::string& target : targets) {
+        raster::use_simd_target(target);
+        ASSERT_EQ(raster::simd_target_in_use(), target);
+        expect_random_scenes_match(5000, 5059, ", SIMD target " + target);
+        expect_mixed_frames_match(5100, 5119, ", SIMD target " + target);
+        if (HasFailure()) break;
+    }
+    raster::use_simd_target("best");
+    EXPECT_EQ(raster::simd_target_in_use(), targets.front());
+    EXPECT_THROW(raster::use_simd_target("mmx"), std::invalid_argument);
 }
 
 // Triangles exactly on tile boundaries and spanning many tiles, on a viewport that is not a

@@ -19,6 +19,7 @@
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_assets.hpp"
 #include "brougham/scene/scene_parser.hpp"
+#include "brougham/raster/simd_target.hpp"
 #include "cli/command.hpp"
 #include "cli/console.hpp"
 #include "cli/render_options.hpp"
@@ -85,6 +86,7 @@ int run_bench(const BenchOptions& options, const ShaderRegistry& shaders) {
     j["repeat"] = result.frames.size();
     j["triangles"] = s.triangles_in;
     j["threads"] = threads;
+    j["simd"] = raster::simd_target_in_use();
     j["width"] = scene.image.width;
     j["height"] = scene.image.height;
     j["samples"] = scene.image.samples;

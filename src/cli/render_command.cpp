@@ -21,6 +21,7 @@
 #include "brougham/frames/frame_sequence.hpp"
 #include "brougham/golden/golden_folder.hpp"
 #include "brougham/image/image_io.hpp"
+#include "brougham/raster/simd_target.hpp"
 #include "brougham/render/empty_frame.hpp"
 #include "brougham/render/memory_budget.hpp"
 #include "brougham/render/scene_renderer.hpp"
@@ -118,6 +119,7 @@ void print_stats_json(const RenderOptions& options, const Scene& scene, int thre
     nlohmann::ordered_json j;
     j["rasterizer"] = options.rasterizer == RasterizerKind::tiled ? "tiled" : "reference";
     j["threads"] = threads;
+    j["simd"] = raster::simd_target_in_use();
     j["width"] = scene.image.width;
     j["height"] = scene.image.height;
     j["samples"] = scene.image.samples;

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -13,6 +14,7 @@
 #include "brougham/cli/run.hpp"
 #include "brougham/core/diagnostics.hpp"
 #include "brougham/core/version.hpp"
+#include "brougham/raster/simd_target.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
@@ -23,7 +25,28 @@ void print_error(const std::string& message) {
     std::cerr << "brougham: error: " << message << '\n' << std::flush;
 }
 
+namespace {
+
+// BROUGHAM_SIMD, when set, forces the SIMD target of every command (raster/simd_target.hpp).
+// Returns the usage error's message for a name this build or CPU does not have.
+std::string apply_simd_choice() {
+    const char* value = std::getenv("BROUGHAM_SIMD");
+    if (!value) return {};
+    try {
+        raster::use_simd_target(value);
+    } catch (const std::invalid_argument& e) {
+        return std::string("BROUGHAM_SIMD=") + value + ": " + e.what();
+    }
+    return {};
+}
+
+} // namespace
+
 int run(int argc, char** argv, const ShaderRegistry& shaders) {
+    if (const std::string bad = apply_simd_choice(); !bad.empty()) {
+        print_error(bad);
+        return exit_usage;
+    }
     CLI::App app{"brougham: a CPU software rasterizer"};
     app.name("brougham");
     app.set_version_flag("--version", std::string("brougham ") + brougham::version);

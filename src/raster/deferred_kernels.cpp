@@ -43,16 +43,21 @@ public:
         , target_(target)
         , winners_(winners)
         , a_(hn::Set(df_, tri.depth.a))
+        , b_(hn::Set(df_, tri.depth.b))
         , c_(hn::Set(df_, tri.depth.c))
         , rx_(hn::Set(df_, tri.reference_x))
-        , winner_(hn::Set(du_, id)) {}
+        , ry_(hn::Set(df_, tri.reference_y))
+        , winner_(hn::Set(du_, id))
+        , lane_index_(hn::Iota(di_, 0)) {} // built once: Iota goes through memory
 
     // Pixels [bx, bx + 8) of row y, `covered` their coverage bits.
     HWY_INLINE void row(int bx, int y, std::uint32_t covered) const {
         const int lanes = int(hn::Lanes(df_));
         const std::size_t first = target_.pixel(bx, y);
-        // b·dy is the same for every lane: formed once, as the scalar expression forms it.
-        const auto bdy = hn::Set(df_, tri_.depth.b * ((float(y) + 0.5f) - tri_.reference_y));
+        // b·dy, the same in every lane, formed lane-wise as the scalar expression forms it (a
+        // scalar int-to-float conversion here would wait on the previous row's vectors).
+        const auto cy = hn::Add(hn::ConvertTo(df_, hn::Set(di_, y)), hn::Set(df_, 0.5f));
+        const auto bdy = hn::Mul(b_, hn::Sub(cy, ry_));
         const auto zero = hn::Zero(df_), one = hn::Set(df_, 1.0f);
         for (int i = 0; i < coverage_block; i += lanes) {
             const std::uint32_t bits = (covered >> i) & ((1u << lanes) - 1u);
@@ -64,7 +69,8 @@ public:
             hn::StoreU(hn::Sub(hn::LoadU(du_, overdraw), hn::VecFromMask(du_, covered_u)), du_,
                        overdraw); // a true lane is all ones, −1: the count goes up by one
 
-            const auto cx = hn::Add(hn::ConvertTo(df_, hn::Iota(di_, bx + i)), hn::Set(df_, 0.5f));
+            const auto x = hn::Add(hn::Set(di_, bx + i), lane_index_);
+            const auto cx = hn::Add(hn::ConvertTo(df_, x), hn::Set(df_, 0.5f));
             auto depth = hn::Add(hn::Add(hn::Mul(a_, hn::Sub(cx, rx_)), bdy), c_);
             depth = hn::IfThenElse(hn::Lt(depth, zero), zero, depth); // std::max(depth, 0)
             depth = hn::IfThenElse(hn::Lt(one, depth), one, depth);   // std::min(depth, 1)
@@ -87,8 +93,9 @@ private:
     const DepthPassTriangle& tri_;
     const RenderTarget& target_;
     std::uint32_t* winners_;
-    FloatVec a_, c_, rx_;
+    FloatVec a_, b_, c_, rx_, ry_;
     UintVec winner_;
+    hn::Vec<IntLanes> lane_index_; // 0, 1, 2, …
 };
 
 void DepthPass1x(const DepthPassTriangle& tri, std::uint32_t id, const TileRect& tile,
