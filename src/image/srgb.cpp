@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "brougham/math/portable_math.hpp"
@@ -58,20 +59,40 @@ constexpr Thresholds build_thresholds() {
 constexpr std::uint32_t bucket_shift = 16;
 constexpr std::size_t bucket_count = std::bit_cast<std::uint32_t>(1.0f) >> bucket_shift;
 
+// thresholds[255] is +inf, a sentinel no value below 1 reaches, so a step needs no bound check.
 struct EncodeTable {
-    Thresholds thresholds;
+    std::array<float, 256> thresholds;
     std::array<std::uint8_t, bucket_count> bucket_code;
 };
 
 constexpr EncodeTable build_encode_table() {
-    EncodeTable t{build_thresholds(), {}};
+    EncodeTable t{};
+    const Thresholds thresholds = build_thresholds();
+    for (std::size_t k = 0; k < thresholds.size(); ++k) t.thresholds[k] = thresholds[k];
+    t.thresholds[255] = std::numeric_limits<float>::infinity();
     std::size_t below = 0; // thresholds ≤ the bucket's first float; buckets ascend
     for (std::size_t b = 0; b < bucket_count; ++b) {
         const float first = std::bit_cast<float>(std::uint32_t(b) << bucket_shift);
-        while (below < t.thresholds.size() && t.thresholds[below] <= first) ++below;
+        while (below < thresholds.size() && thresholds[below] <= first) ++below;
         t.bucket_code[b] = std::uint8_t(below);
     }
     return t;
+}
+
+// The most thresholds inside one bucket above its first float: the steps an encode may take
+// past its bucket's code.
+constexpr int most_steps_in_a_bucket(const EncodeTable& t) {
+    std::array<int, bucket_count> steps{};
+    for (std::size_t k = 0; k < 255; ++k) {
+        const std::uint32_t bits = std::bit_cast<std::uint32_t>(t.thresholds[k]);
+        const std::size_t b = bits >> bucket_shift;
+        if (b < bucket_count && t.thresholds[k] > std::bit_cast<float>(std::uint32_t(b)
+                                                                       << bucket_shift))
+            ++steps[b];
+    }
+    int most = 0;
+    for (const int n : steps) most = n > most ? n : most;
+    return most;
 }
 
 using DecodeTable = std::array<float, 256>;
@@ -87,13 +108,16 @@ constexpr DecodeTable build_decode_table() {
 constexpr EncodeTable encode_table = build_encode_table();
 constexpr DecodeTable decode_table = build_decode_table();
 
+// At most one step past a bucket's code, so the encode is two loads and a compare, no branch
+// on the value beyond the range checks.
+static_assert(most_steps_in_a_bucket(encode_table) <= 1);
+
 std::uint8_t encode_with(const EncodeTable& table, float linear) {
     if (!(linear > 0.0f)) return 0; // also NaN
     if (linear >= 1.0f) return 255;
     const std::uint32_t bits = std::bit_cast<std::uint32_t>(linear);
-    unsigned code = table.bucket_code[bits >> bucket_shift];
-    while (code < 255 && table.thresholds[code] <= linear) ++code;
-    return std::uint8_t(code);
+    const unsigned code = table.bucket_code[bits >> bucket_shift];
+    return std::uint8_t(code + unsigned(table.thresholds[code] <= linear));
 }
 
 } // namespace
@@ -140,6 +164,20 @@ std::size_t encode_pixels(std::span<const glm::vec3> pixels, float exposure_stop
                                               : quantize_unorm8(value);
         }
     }
+    return nan_count;
+}
+
+std::size_t encode_srgb_rgba(std::span<const glm::vec4> colors, float scale,
+                             std::span<std::uint8_t> out) {
+    if (out.size() != colors.size() * 3)
+        throw std::invalid_argument("encode_srgb_rgba: output must hold 3 bytes per colour");
+    std::size_t nan_count = 0;
+    for (std::size_t i = 0; i < colors.size(); ++i)
+        for (int c = 0; c < 3; ++c) {
+            const float value = colors[i][c] * scale;
+            nan_count += std::isnan(value);
+            out[3 * i + std::size_t(c)] = encode_with(encode_table, value);
+        }
     return nan_count;
 }
 

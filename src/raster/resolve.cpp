@@ -237,12 +237,14 @@ std::size_t resolve_tile(const RenderTarget& samples, const TileRect& rect,
         }
         if (outputs.rgb8) {
             std::uint8_t* bytes = outputs.rgb8->bytes.data() + 3 * out;
+            if (n == 1) {
+                nans += encode_srgb_rgba({colors, columns}, r.scale, {bytes, 3 * columns});
+                continue;
+            }
             for (std::size_t i = 0; i < columns; ++i) {
-                const glm::vec3 color =
-                    n == 1 ? glm::vec3(0.0f) + glm::vec3(colors[i])
-                           : resolve_samples(colors + i * std::size_t(n),
-                                             depths + i * std::size_t(n), n, r.planar)
-                                 .color;
+                const glm::vec3 color = resolve_samples(colors + i * std::size_t(n),
+                                                        depths + i * std::size_t(n), n, r.planar)
+                                            .color;
                 nans += store_rgb8_pixel(color, r.scale, bytes + 3 * i);
             }
         }

@@ -12,6 +12,7 @@
 #include <span>
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace brougham {
 
@@ -47,5 +48,11 @@ enum class PixelEncoding {
 // `--stats`.
 std::size_t encode_pixels(std::span<const glm::vec3> pixels, float exposure_stops,
                           PixelEncoding encoding, std::span<std::uint8_t> out);
+
+// The same for a row of RGBA colours already scaled by `scale` (2^exposure) here: their RGB
+// into out (3 bytes each, out.size() == 3 · colors.size()), alpha ignored. The resolve's
+// encode of a tile row, one call for the row.
+std::size_t encode_srgb_rgba(std::span<const glm::vec4> colors, float scale,
+                             std::span<std::uint8_t> out);
 
 } // namespace brougham
