@@ -2,7 +2,9 @@
 // What this build of brougham was compiled for, as output files record it (their provenance,
 // frames/frame_render.hpp). The SIMD target is the instruction set the compiler was allowed to
 // use, known at compile time; the project builds for the x86-64 baseline (no -march=native,
-// src/CMakeLists.txt), which has SSE2.
+// src/CMakeLists.txt), which has SSE2. The kernels Highway dispatches at run time may run at a
+// wider set (raster/simd_target.hpp); they give the same bits at every one, so a file records
+// the build's target, never the CPU's, and two machines write the same bytes.
 
 namespace brougham {
 
