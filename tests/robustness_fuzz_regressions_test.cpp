@@ -51,6 +51,9 @@ TEST(FuzzRegressions, Obj) {
 TEST(FuzzRegressions, ImageCompare) {
     replay("image_compare", fuzz::run_image_compare_input);
 }
+TEST(FuzzRegressions, PngTexture) {
+    replay("png_texture", fuzz::run_png_texture_input);
+}
 
 TEST(FuzzHarness, SplitsAtTheMarkerLineOnly) {
     const auto [before, after] = fuzz::split_at_marker("a\nx%%MTL%%\n%%MTL%%\nb\nc", "%%MTL%%");

@@ -15,6 +15,7 @@
 #include "brougham/image/image_io.hpp"
 #include "brougham/scene/scene.hpp"
 #include "brougham/scene/scene_parser.hpp"
+#include "image/png_texture_decoder.hpp"
 
 namespace brougham::fuzz {
 
@@ -140,6 +141,22 @@ void run_image_compare_input(const std::uint8_t* data, std::size_t size) {
         // A file error must say why (the message `compare` prints).
         if (result.verdict == Verdict::file_error && result.reason.empty()) std::abort();
         (void)to_json(result, CompareThresholds{});
+    } catch (const Error&) {
+    }
+}
+
+void run_png_texture_input(const std::uint8_t* data, std::size_t size) {
+    const std::string bytes(as_text(data, size));
+    try {
+        const auto pixels = decode_png_texture(bytes, "fuzz.png", std::uint64_t(64) << 20);
+        // What it decodes is whole: as many values as its size says.
+        if (pixels) {
+            const std::size_t values = std::size_t(pixels->width) *
+                                       std::size_t(pixels->height) *
+                                       std::size_t(pixels->channels);
+            if ((pixels->is_8bit ? pixels->codes.size() : pixels->values.size()) != values)
+                std::abort();
+        }
     } catch (const Error&) {
     }
 }

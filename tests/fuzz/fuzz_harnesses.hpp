@@ -17,6 +17,8 @@
 //   image_compare  byte 0 picks the extension of both files (png, ppm, tga, bmp, hdr, exr),
 //                  bytes 1-2 the length of the first file (little endian, modulo what is
 //                  left); the rest is the second file
+//   png_texture    a texture file's bytes, given to the PNG texture decoder
+//                  (src/image/png_texture_decoder.hpp) under a 64 MiB pixel budget
 
 #include <cstddef>
 #include <cstdint>
@@ -31,6 +33,7 @@ void run_scene_input(const std::uint8_t* data, std::size_t size);
 void run_overrides_input(const std::uint8_t* data, std::size_t size);
 void run_obj_input(const std::uint8_t* data, std::size_t size);
 void run_image_compare_input(const std::uint8_t* data, std::size_t size);
+void run_png_texture_input(const std::uint8_t* data, std::size_t size);
 
 // Splits `text` at the first line equal to `marker`: (before, after); after is empty when
 // the marker is absent.
