@@ -265,6 +265,12 @@ void resolve_background(const FrameSpec& spec, const TileRect& rect, const Frame
     std::uint8_t code[3] = {0, 0, 0};
     if (outputs.rgb8) store_rgb8_pixel(v.color, r.scale, code);
     const std::size_t columns = std::size_t(rect.x1 - rect.x0 + 1);
+    // One row of the background's bytes, copied into each row of the rect.
+    std::uint8_t row_bytes[3 * tile_size];
+    const bool rgb8_rows = outputs.rgb8 && columns <= std::size_t(tile_size);
+    if (rgb8_rows)
+        for (std::size_t i = 0; i < columns; ++i)
+            row_bytes[3 * i] = code[0], row_bytes[3 * i + 1] = code[1], row_bytes[3 * i + 2] = code[2];
     for (int y = rect.y0; y <= rect.y1; ++y) {
         const std::size_t out = r.out_index(rect.x0, y);
         if (Framebuffer* fb = outputs.framebuffer) {
@@ -282,6 +288,10 @@ void resolve_background(const FrameSpec& spec, const TileRect& rect, const Frame
         }
         if (outputs.rgb8) {
             std::uint8_t* bytes = outputs.rgb8->bytes.data() + 3 * out;
+            if (rgb8_rows) {
+                std::memcpy(bytes, row_bytes, 3 * columns);
+                continue;
+            }
             for (std::size_t i = 0; i < columns; ++i)
                 bytes[3 * i] = code[0], bytes[3 * i + 1] = code[1], bytes[3 * i + 2] = code[2];
         }

@@ -10,7 +10,7 @@
 #include <cstdint>
 
 #include "brougham/raster/detail/block_coverage.hpp"
-#include "brougham/raster/detail/deferred_kernels.hpp"
+#include "brougham/raster/detail/tile_kernels.hpp"
 #include "brougham/raster/detail/tile_grid.hpp"
 #include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/pixel_stage.hpp"
@@ -99,13 +99,48 @@ void for_each_covered_span_1x(const SetupTriangle<N>& tri, const TileRect& tile,
     }
 }
 
+// What the kernels of tile_kernels.hpp take of a set-up triangle.
+template <int N>
+DepthPassTriangle depth_pass_triangle(const SetupTriangle<N>& tri) {
+    return {TriangleEdges::of(tri), tri.depth, tri.reference_x(), tri.reference_y(),
+            tri.min_x,              tri.min_y, tri.max_x,         tri.max_y};
+}
+
+// A triangle whose box in the tile has at least this many pixels, drawn with a shader that
+// never discards, has its depths tested and written by the SIMD kernel (depth_test_1x) before
+// the pixel stage shades the pixels that passed; a smaller one (most of a dense mesh's) costs
+// less through the span loop, which tests and shades span by span. The same bits either way.
+inline constexpr int depth_kernel_min_pixels = 64;
+
 template <Shader S, int N>
 void rasterize_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, const TileRect& tile,
                           const DrawSettings& settings, const RenderTarget& target,
                           std::uint64_t& fragments) {
-    for_each_covered_span_1x(tri, tile, target.width, [&](int x0, int y, std::uint32_t covered) {
-        shade_span_1x(shader, tri, x0, y, covered, settings, target, fragments);
-    });
+    const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
+    const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
+    if ((x_hi - x_lo + 1) * (y_hi - y_lo + 1) < depth_kernel_min_pixels || may_discard(shader)) {
+        for_each_covered_span_1x(tri, tile, target.width,
+                                 [&](int x0, int y, std::uint32_t covered) {
+                                     shade_span_1x(shader, tri, x0, y, covered, settings, target,
+                                                   fragments);
+                                 });
+        return;
+    }
+    std::uint64_t passed[tile_size]; // per tile row, bit x − tile.x0
+    depth_test_1x(depth_pass_triangle(tri), tile, target, passed, fragments);
+    const int first_x = tile.x0 + ((x_lo - tile.x0) / span_lanes) * span_lanes;
+    for (int y = y_lo; y <= y_hi; ++y) {
+        const std::uint64_t row = passed[y - tile.y0];
+        if (row == 0) continue;
+        for (int x0 = first_x; x0 <= x_hi; x0 += span_lanes) {
+            const std::uint32_t lanes =
+                std::uint32_t(row >> (x0 - tile.x0)) & ((1u << span_lanes) - 1u);
+            if (lanes == 0) continue;
+            SpanColors out;
+            shade_span_lanes_1x(shader, tri, x0, y, lanes, out);
+            write_span_1x(x0, y, out, nullptr, settings.object_id, target);
+        }
+    }
 }
 
 // Deferred shading at 1×, for a run of draws whose shaders never discard (may_discard in
@@ -122,9 +157,7 @@ template <int N>
 void depth_in_tile_1x(const SetupTriangle<N>& tri, std::uint32_t id, const TileRect& tile,
                       const RenderTarget& target, std::uint32_t* winners,
                       std::uint64_t& fragments) {
-    const DepthPassTriangle pass{TriangleEdges::of(tri), tri.depth, tri.reference_x(),
-                                 tri.reference_y(), tri.min_x, tri.min_y, tri.max_x, tri.max_y};
-    depth_pass_1x(pass, id, tile, target, winners, fragments); // deferred_kernels.hpp
+    depth_pass_1x(depth_pass_triangle(tri), id, tile, target, winners, fragments);
 }
 
 template <Shader S, int N>

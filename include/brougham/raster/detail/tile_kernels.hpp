@@ -1,12 +1,18 @@
 #pragma once
-// The two loops of deferred shading at 1× (raster/detail/tile_raster.hpp) that touch every
-// pixel of a triangle's box, as SIMD kernels at the widest width the CPU has
-// (raster/simd_target.hpp; Highway's per-target compilation in deferred_kernels.cpp):
+// The loops of the 1× tile pass (raster/detail/tile_raster.hpp) that touch every pixel of a
+// triangle's box before any shading, as SIMD kernels at the widest width the CPU has
+// (raster/simd_target.hpp; Highway's per-target compilation in tile_kernels.cpp):
 //
-//   depth_pass_1x   the first pass for one triangle: coverage block by block, then per 8-pixel
-//                   block row the fragments counted, overdraw incremented, depth tested at the
-//                   pixel centres and, where nearer, the depth and the triangle's id written;
-//   won_in_row      the second pass's question for one row: which pixels did this id win?
+//   depth_pass_1x   deferred shading's first pass for one triangle: coverage block by block,
+//                   then per 8-pixel block row the fragments counted, overdraw incremented,
+//                   depth tested at the pixel centres and, where nearer, the depth and the
+//                   triangle's id written;
+//   depth_test_1x   the same for a triangle shaded at once by a shader that never discards:
+//                   the passing pixels' depths written and their bits returned per row, for
+//                   the pixel stage to shade and write colour and id there (a triangle's own
+//                   pixels never overlap, so writing its depths first changes no bit);
+//   won_in_row      deferred shading's second pass's question for one row: which pixels did
+//                   this id win?
 //
 // Both give the bits of the scalar loops they stand for (pixel_stage.hpp, test_span_depth_1x):
 // coverage stays the int64 edge arithmetic of block_coverage.hpp, and each lane's depth is
@@ -37,6 +43,12 @@ struct DepthPassTriangle {
 // (laid out as the target's pixels). Adds the covered pixels to `fragments`.
 void depth_pass_1x(const DepthPassTriangle& tri, std::uint32_t id, const TileRect& tile,
                    const RenderTarget& target, std::uint32_t* winners, std::uint64_t& fragments);
+
+// depth_pass_1x without winners: passed[y − tile.y0] gets bit x − tile.x0 for each passing
+// pixel (x, y) (rows of the triangle's box in the tile are cleared first; `passed` holds a
+// row per tile row).
+void depth_test_1x(const DepthPassTriangle& tri, const TileRect& tile, const RenderTarget& target,
+                   std::uint64_t* passed, std::uint64_t& fragments);
 
 // Bit i set when winners[i] == id, for i in [0, count), count ≤ 64.
 std::uint64_t won_in_row(const std::uint32_t* winners, std::uint32_t id, int count);

@@ -1,11 +1,11 @@
-// deferred_kernels.hpp's kernels, compiled once per SIMD target by Highway: foreach_target.h
+// tile_kernels.hpp's kernels, compiled once per SIMD target by Highway: foreach_target.h
 // includes this file again for each target with HWY_NAMESPACE set to that target's namespace
 // and its instruction set enabled between HWY_BEFORE_NAMESPACE and HWY_AFTER_NAMESPACE only,
 // so no code outside those namespaces is compiled for a wider CPU than the baseline. The
 // exported functions at the end dispatch to the target chosen at run time (simd_target.hpp).
 
 #undef HWY_TARGET_INCLUDE
-#define HWY_TARGET_INCLUDE "raster/deferred_kernels.cpp"
+#define HWY_TARGET_INCLUDE "raster/tile_kernels.cpp"
 #include <hwy/foreach_target.h> // must come before highway.h
 
 #include <hwy/highway.h>
@@ -13,7 +13,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "brougham/raster/detail/deferred_kernels.hpp"
+#include "brougham/raster/detail/tile_kernels.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace brougham::raster::detail {
@@ -37,11 +37,15 @@ int count_bits(std::uint32_t bits) {
 // One triangle's first pass, its values broadcast to lanes once.
 class RowDepthTest {
 public:
-    RowDepthTest(const DepthPassTriangle& tri, std::uint32_t id, const RenderTarget& target,
-                 std::uint32_t* winners)
+    // Writes `id` into `winners` where a pixel passes, or (null winners) its bit into
+    // passed[y − tile.y0] at x − tile.x0.
+    RowDepthTest(const DepthPassTriangle& tri, std::uint32_t id, const TileRect& tile,
+                 const RenderTarget& target, std::uint32_t* winners, std::uint64_t* passed)
         : tri_(tri)
+        , tile_(tile)
         , target_(target)
         , winners_(winners)
+        , passed_(passed)
         , a_(hn::Set(df_, tri.depth.a))
         , b_(hn::Set(df_, tri.depth.b))
         , c_(hn::Set(df_, tri.depth.c))
@@ -78,9 +82,16 @@ public:
             const auto old = hn::LoadU(df_, depths);
             const auto passed = hn::And(hn::RebindMask(df_, covered_u), hn::Lt(depth, old));
             hn::StoreU(hn::IfThenElse(passed, depth, old), df_, depths);
-            std::uint32_t* won = winners_ + at;
-            hn::StoreU(hn::IfThenElse(hn::RebindMask(du_, passed), winner_, hn::LoadU(du_, won)),
-                       du_, won);
+            if (winners_) {
+                std::uint32_t* won = winners_ + at;
+                hn::StoreU(
+                    hn::IfThenElse(hn::RebindMask(du_, passed), winner_, hn::LoadU(du_, won)),
+                    du_, won);
+            } else {
+                std::uint8_t bits[8] = {};
+                hn::StoreMaskBits(df_, passed, bits);
+                passed_[y - tile_.y0] |= std::uint64_t(bits[0]) << (bx + i - tile_.x0);
+            }
         }
     }
 
@@ -91,20 +102,22 @@ private:
     UintLanes du_;
     IntLanes di_;
     const DepthPassTriangle& tri_;
+    const TileRect& tile_;
     const RenderTarget& target_;
     std::uint32_t* winners_;
+    std::uint64_t* passed_;
     FloatVec a_, b_, c_, rx_, ry_;
     UintVec winner_;
     hn::Vec<IntLanes> lane_index_; // 0, 1, 2, …
 };
 
-void DepthPass1x(const DepthPassTriangle& tri, std::uint32_t id, const TileRect& tile,
-                 const RenderTarget& target, std::uint32_t* winners, std::uint64_t* fragments) {
+// Coverage block by block, each covered block row through `test`; returns the fragments.
+std::uint64_t test_covered_rows(const DepthPassTriangle& tri, const TileRect& tile,
+                                const RenderTarget& target, const RowDepthTest& test) {
     constexpr int block = coverage_block;
     const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
     const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
     const int first_bx = tile.x0 + ((x_lo - tile.x0) / block) * block;
-    const RowDepthTest test(tri, id, target, winners);
     std::uint64_t count = 0;
     for (int by = y_lo; by <= y_hi; by += block) {
         const int rows = std::min(block, y_hi - by + 1);
@@ -129,7 +142,21 @@ void DepthPass1x(const DepthPassTriangle& tri, std::uint32_t id, const TileRect&
             }
         }
     }
-    *fragments += count;
+    return count;
+}
+
+void DepthPass1x(const DepthPassTriangle& tri, std::uint32_t id, const TileRect& tile,
+                 const RenderTarget& target, std::uint32_t* winners, std::uint64_t* fragments) {
+    const RowDepthTest test(tri, id, tile, target, winners, nullptr);
+    *fragments += test_covered_rows(tri, tile, target, test);
+}
+
+void DepthTest1x(const DepthPassTriangle& tri, const TileRect& tile, const RenderTarget& target,
+                 std::uint64_t* passed, std::uint64_t* fragments) {
+    const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
+    for (int y = y_lo; y <= y_hi; ++y) passed[y - tile.y0] = 0;
+    const RowDepthTest test(tri, 0, tile, target, nullptr, passed);
+    *fragments += test_covered_rows(tri, tile, target, test);
 }
 
 std::uint64_t WonInRow(const std::uint32_t* winners, std::uint32_t id, int count) {
@@ -155,7 +182,13 @@ HWY_AFTER_NAMESPACE();
 namespace brougham::raster::detail {
 
 HWY_EXPORT(DepthPass1x);
+HWY_EXPORT(DepthTest1x);
 HWY_EXPORT(WonInRow);
+
+void depth_test_1x(const DepthPassTriangle& tri, const TileRect& tile, const RenderTarget& target,
+                   std::uint64_t* passed, std::uint64_t& fragments) {
+    HWY_DYNAMIC_DISPATCH(DepthTest1x)(tri, tile, target, passed, &fragments);
+}
 
 void depth_pass_1x(const DepthPassTriangle& tri, std::uint32_t id, const TileRect& tile,
                    const RenderTarget& target, std::uint32_t* winners, std::uint64_t& fragments) {
