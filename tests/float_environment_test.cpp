@@ -44,8 +44,8 @@ TEST(IeeeFloatScope, KeepsSubnormalsAndRestoresTheCallersState) {
     {
         const IeeeFloatScope ieee;
         EXPECT_GT(half_of_smallest_normal(), 0.0f);
-        EXPECT_EQ(_mm_getcsr() & (IeeeFloatScope::flush_to_zero |
-                                  IeeeFloatScope::denormals_are_zero),
+        EXPECT_EQ(_mm_getcsr() &
+                      (IeeeFloatScope::flush_to_zero | IeeeFloatScope::denormals_are_zero),
                   0u);
     }
     EXPECT_EQ(half_of_smallest_normal(), 0.0f) << "the caller's FTZ is back";

@@ -148,15 +148,14 @@ TEST(RenderCommand, StatsIsOneJsonLineNamingTheRasterizer) {
         EXPECT_EQ(j.begin().key(), "rasterizer") << run.out;
         EXPECT_EQ(j["rasterizer"], rasterizer);
         EXPECT_EQ(j["triangles_in"], 12);
-        for (const char* stage : {"draw", "parse_load", "resolve", "total", "write", "binning",
-                                  "clip_setup", "raster", "shadow", "vertex", "mesh_read",
-                                  "mesh_prepare", "obj_parse", "mesh_post"})
+        for (const char* stage :
+             {"draw", "parse_load", "resolve", "total", "write", "binning", "clip_setup", "raster",
+              "shadow", "vertex", "mesh_read", "mesh_prepare", "obj_parse", "mesh_post"})
             EXPECT_TRUE(j["ms"][stage].is_number()) << stage << "\n" << run.out;
         // The mesh's steps are parts of the load phase.
-        const double mesh_steps = j["ms"]["mesh_read"].get<double>() +
-                                  j["ms"]["mesh_prepare"].get<double>() +
-                                  j["ms"]["obj_parse"].get<double>() +
-                                  j["ms"]["mesh_post"].get<double>();
+        const double mesh_steps =
+            j["ms"]["mesh_read"].get<double>() + j["ms"]["mesh_prepare"].get<double>() +
+            j["ms"]["obj_parse"].get<double>() + j["ms"]["mesh_post"].get<double>();
         EXPECT_GT(j["ms"]["obj_parse"].get<double>(), 0.0) << run.out;
         EXPECT_LE(mesh_steps, j["ms"]["parse_load"].get<double>()) << run.out;
     }

@@ -300,7 +300,8 @@ TEST(TiledRasterizerIdentity, ShadowMapsAndShadowedFramesMatchAcrossRasterizersA
 // rasterizer shades each run of non-discarding draws deferred, once per pixel after every depth
 // test, and a discarding draw at once, in between. Big soups overlap many times over, so most
 // tiles take the deferred path.
-void expect_mixed_frames_match(std::uint32_t first, std::uint32_t last, const std::string& context) {
+void expect_mixed_frames_match(std::uint32_t first, std::uint32_t last,
+                               const std::string& context) {
     // A cut-out: alpha 0 and 1 in a fine checker, so about half the fragments are discarded.
     std::vector<glm::vec4> texels(16 * 16);
     for (int i = 0; i < 16 * 16; ++i)
@@ -337,10 +338,14 @@ void expect_mixed_frames_match(std::uint32_t first, std::uint32_t last, const st
             else
                 draws(reference);
         }
-        ASSERT_TRUE(same_bits(expected.colors(), got.colors())) << "colour, seed " << seed << context;
-        ASSERT_TRUE(same_bits(expected.depths(), got.depths())) << "depth, seed " << seed << context;
-        ASSERT_TRUE(same_bits(expected.overdraw(), got.overdraw())) << "overdraw, seed " << seed << context;
-        ASSERT_TRUE(same_bits(expected.object_ids(), got.object_ids())) << "ids, seed " << seed << context;
+        ASSERT_TRUE(same_bits(expected.colors(), got.colors()))
+            << "colour, seed " << seed << context;
+        ASSERT_TRUE(same_bits(expected.depths(), got.depths()))
+            << "depth, seed " << seed << context;
+        ASSERT_TRUE(same_bits(expected.overdraw(), got.overdraw()))
+            << "overdraw, seed " << seed << context;
+        ASSERT_TRUE(same_bits(expected.object_ids(), got.object_ids()))
+            << "ids, seed " << seed << context;
     }
 }
 

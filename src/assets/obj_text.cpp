@@ -199,9 +199,8 @@ std::size_t line_end(std::string_view text, std::size_t begin) {
     const std::size_t to_newline =
         newline ? std::size_t(static_cast<const char*>(newline) - first) : left;
     const void* carriage_return = std::memchr(first, '\r', to_newline);
-    return begin + (carriage_return
-                        ? std::size_t(static_cast<const char*>(carriage_return) - first)
-                        : to_newline);
+    return begin + (carriage_return ? std::size_t(static_cast<const char*>(carriage_return) - first)
+                                    : to_newline);
 }
 
 PreparedObjText ObjTextPass::run() {

@@ -86,8 +86,8 @@ constexpr int most_steps_in_a_bucket(const EncodeTable& t) {
     for (std::size_t k = 0; k < 255; ++k) {
         const std::uint32_t bits = std::bit_cast<std::uint32_t>(t.thresholds[k]);
         const std::size_t b = bits >> bucket_shift;
-        if (b < bucket_count && t.thresholds[k] > std::bit_cast<float>(std::uint32_t(b)
-                                                                       << bucket_shift))
+        if (b < bucket_count &&
+            t.thresholds[k] > std::bit_cast<float>(std::uint32_t(b) << bucket_shift))
             ++steps[b];
     }
     int most = 0;

@@ -270,7 +270,8 @@ void resolve_background(const FrameSpec& spec, const TileRect& rect, const Frame
     const bool rgb8_rows = outputs.rgb8 && columns <= std::size_t(tile_size);
     if (rgb8_rows)
         for (std::size_t i = 0; i < columns; ++i)
-            row_bytes[3 * i] = code[0], row_bytes[3 * i + 1] = code[1], row_bytes[3 * i + 2] = code[2];
+            row_bytes[3 * i] = code[0], row_bytes[3 * i + 1] = code[1],
+                          row_bytes[3 * i + 2] = code[2];
     for (int y = rect.y0; y <= rect.y1; ++y) {
         const std::size_t out = r.out_index(rect.x0, y);
         if (Framebuffer* fb = outputs.framebuffer) {

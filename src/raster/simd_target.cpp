@@ -70,9 +70,9 @@ void use_simd_target(std::string_view name) {
         }
         available += (available.empty() ? "" : ", ") + name_of(target);
     }
-    throw std::invalid_argument("'" + std::string(name) +
-                                "' is not a SIMD target this build runs on this CPU (it has: " +
-                                available + ", or best)");
+    throw std::invalid_argument(
+        "'" + std::string(name) +
+        "' is not a SIMD target this build runs on this CPU (it has: " + available + ", or best)");
 }
 
 } // namespace brougham::raster

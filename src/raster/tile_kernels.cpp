@@ -85,8 +85,8 @@ public:
             if (winners_) {
                 std::uint32_t* won = winners_ + at;
                 hn::StoreU(
-                    hn::IfThenElse(hn::RebindMask(du_, passed), winner_, hn::LoadU(du_, won)),
-                    du_, won);
+                    hn::IfThenElse(hn::RebindMask(du_, passed), winner_, hn::LoadU(du_, won)), du_,
+                    won);
             } else {
                 std::uint8_t bits[8] = {};
                 hn::StoreMaskBits(df_, passed, bits);

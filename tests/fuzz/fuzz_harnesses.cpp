@@ -151,8 +151,7 @@ void run_png_texture_input(const std::uint8_t* data, std::size_t size) {
         const auto pixels = decode_png_texture(bytes, "fuzz.png", std::uint64_t(64) << 20);
         // What it decodes is whole: as many values as its size says.
         if (pixels) {
-            const std::size_t values = std::size_t(pixels->width) *
-                                       std::size_t(pixels->height) *
+            const std::size_t values = std::size_t(pixels->width) * std::size_t(pixels->height) *
                                        std::size_t(pixels->channels);
             if ((pixels->is_8bit ? pixels->codes.size() : pixels->values.size()) != values)
                 std::abort();

@@ -45,8 +45,8 @@
 #include <tbb/task_arena.h>
 
 #include "brougham/assets/mesh.hpp"
-#include "brougham/core/stopwatch.hpp"
 #include "brougham/core/float_environment.hpp"
+#include "brougham/core/stopwatch.hpp"
 #include "brougham/raster/detail/frame_arena.hpp"
 #include "brougham/raster/detail/tile_grid.hpp"
 #include "brougham/raster/detail/tile_raster.hpp"

@@ -13,11 +13,11 @@
 // material's `shading` and parameters against it (parse_scene_file, scene/scene_parser.hpp).
 //
 // Where the type erasure sits: add<S> instantiates `rasterizer.draw<S>(mesh, shader, settings,
-// stats)` — one draw of the rasterizer's open frame — for the tiled and the reference rasterizer in the translation unit that calls it,
-// and stores the two instantiations behind one indirect call each. A draw of one material range
-// makes the shader from the material (S::from, or the factory given to add) and calls the
-// instantiation once; inside it S is a template parameter of the raster loop as for any
-// built-in shader, so nothing is erased per fragment or per triangle.
+// stats)` — one draw of the rasterizer's open frame — for the tiled and the reference rasterizer in
+// the translation unit that calls it, and stores the two instantiations behind one indirect call
+// each. A draw of one material range makes the shader from the material (S::from, or the factory
+// given to add) and calls the instantiation once; inside it S is a template parameter of the raster
+// loop as for any built-in shader, so nothing is erased per fragment or per triangle.
 
 #include <concepts>
 #include <functional>
@@ -68,9 +68,8 @@ concept ShaderFromInputs = raster::Shader<S> && requires(const ShaderInputs& in)
 // One registered shader's draws: the instantiations add<S> made, one per rasterizer.
 class ShaderDraws {
 public:
-    using TiledDraw =
-        std::function<void(raster::TiledRasterizer&, const Mesh&, const ShaderInputs&,
-                           const raster::DrawSettings&, raster::DrawStats&)>;
+    using TiledDraw = std::function<void(raster::TiledRasterizer&, const Mesh&, const ShaderInputs&,
+                                         const raster::DrawSettings&, raster::DrawStats&)>;
     using ReferenceDraw =
         std::function<void(raster::ReferenceRasterizer&, const Mesh&, const ShaderInputs&,
                            const raster::DrawSettings&, raster::DrawStats&)>;
@@ -109,18 +108,14 @@ public:
     requires std::is_invocable_r_v<S, const Make&, const ShaderInputs&> ShaderRegistry&
     add(std::string name, ShaderSchema schema, Make make) {
         auto shared = std::make_shared<const Make>(std::move(make));
-        ShaderDraws::TiledDraw tiled = [shared](raster::TiledRasterizer& r, const Mesh& mesh,
-                                                const ShaderInputs& in,
-                                                const raster::DrawSettings& settings,
-                                                raster::DrawStats& stats) {
-            r.draw(mesh, S((*shared)(in)), settings, stats);
-        };
-        ShaderDraws::ReferenceDraw reference = [shared](raster::ReferenceRasterizer& r,
-                                                        const Mesh& mesh, const ShaderInputs& in,
-                                                        const raster::DrawSettings& settings,
-                                                        raster::DrawStats& stats) {
-            r.draw(mesh, S((*shared)(in)), settings, stats);
-        };
+        ShaderDraws::TiledDraw tiled =
+            [shared](raster::TiledRasterizer& r, const Mesh& mesh, const ShaderInputs& in,
+                     const raster::DrawSettings& settings,
+                     raster::DrawStats& stats) { r.draw(mesh, S((*shared)(in)), settings, stats); };
+        ShaderDraws::ReferenceDraw reference =
+            [shared](raster::ReferenceRasterizer& r, const Mesh& mesh, const ShaderInputs& in,
+                     const raster::DrawSettings& settings,
+                     raster::DrawStats& stats) { r.draw(mesh, S((*shared)(in)), settings, stats); };
         return add_draws(
             std::move(name), std::move(schema),
             std::make_shared<const ShaderDraws>(std::move(tiled), std::move(reference)));

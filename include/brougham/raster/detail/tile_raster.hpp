@@ -10,8 +10,8 @@
 #include <cstdint>
 
 #include "brougham/raster/detail/block_coverage.hpp"
-#include "brougham/raster/detail/tile_kernels.hpp"
 #include "brougham/raster/detail/tile_grid.hpp"
+#include "brougham/raster/detail/tile_kernels.hpp"
 #include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/pixel_stage.hpp"
 #include "brougham/raster/render_target.hpp"
@@ -102,8 +102,14 @@ void for_each_covered_span_1x(const SetupTriangle<N>& tri, const TileRect& tile,
 // What the kernels of tile_kernels.hpp take of a set-up triangle.
 template <int N>
 DepthPassTriangle depth_pass_triangle(const SetupTriangle<N>& tri) {
-    return {TriangleEdges::of(tri), tri.depth, tri.reference_x(), tri.reference_y(),
-            tri.min_x,              tri.min_y, tri.max_x,         tri.max_y};
+    return {TriangleEdges::of(tri),
+            tri.depth,
+            tri.reference_x(),
+            tri.reference_y(),
+            tri.min_x,
+            tri.min_y,
+            tri.max_x,
+            tri.max_y};
 }
 
 // A triangle whose box in the tile has at least this many pixels, drawn with a shader that
@@ -119,11 +125,10 @@ void rasterize_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, const Ti
     const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
     const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
     if ((x_hi - x_lo + 1) * (y_hi - y_lo + 1) < depth_kernel_min_pixels || may_discard(shader)) {
-        for_each_covered_span_1x(tri, tile, target.width,
-                                 [&](int x0, int y, std::uint32_t covered) {
-                                     shade_span_1x(shader, tri, x0, y, covered, settings, target,
-                                                   fragments);
-                                 });
+        for_each_covered_span_1x(
+            tri, tile, target.width, [&](int x0, int y, std::uint32_t covered) {
+                shade_span_1x(shader, tri, x0, y, covered, settings, target, fragments);
+            });
         return;
     }
     std::uint64_t passed[tile_size]; // per tile row, bit x − tile.x0
