@@ -12,16 +12,11 @@
 #define STBI_NO_LINEAR
 #include <stb_image.h>
 
+#include "image/big_endian.hpp"
+
 namespace brougham {
 
 namespace {
-
-std::uint32_t big_endian(std::string_view bytes, std::size_t at) {
-    std::uint32_t value = 0;
-    for (std::size_t i = 0; i < 4; ++i)
-        value = value << 8 | static_cast<unsigned char>(bytes[at + i]);
-    return value;
-}
 
 // PNG's IHDR, read here because stb_image refuses the header of a PNG whose pixels exceed
 // 2^30 bytes, which are exactly the ones the budget must see. A palette counts 4 channels (it
@@ -30,7 +25,7 @@ std::optional<ImageHeader> png_header(std::string_view bytes) {
     if (bytes.size() < 26 || !bytes.starts_with("\x89PNG\r\n\x1a\n") ||
         bytes.substr(12, 4) != "IHDR")
         return std::nullopt;
-    const std::uint32_t width = big_endian(bytes, 16), height = big_endian(bytes, 20);
+    const std::uint32_t width = big_endian32(bytes, 16), height = big_endian32(bytes, 20);
     if (width < 1 || height < 1 || width > INT_MAX || height > INT_MAX) return std::nullopt;
     const unsigned colour = static_cast<unsigned char>(bytes[25]);
     const int channels = colour == 0 ? 1 : colour == 4 ? 2 : colour == 2 ? 3 : 4;

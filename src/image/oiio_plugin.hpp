@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "brougham/core/diagnostics.hpp"
 #include "brougham/image/image_io.hpp"
 #include "image/image_file_formats.hpp"
 
@@ -54,6 +55,18 @@ struct TexturePixels {
 inline std::uint64_t texture_memory_bytes(int width, int height, int channels) {
     const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
     return pixels * std::uint64_t(channels) * 4 + pixels * 16 * 4 / 3 + 64 * 64;
+}
+
+// Throws Error(where, …) when loading the texture (texture_memory_bytes, plus its file's
+// `file_bytes`) needs more than the `max_bytes` left of the memory budget.
+inline void check_texture_budget(const FileLoc& where, int width, int height, int channels,
+                                 std::size_t file_bytes, std::uint64_t max_bytes) {
+    const std::uint64_t needed = texture_memory_bytes(width, height, channels) + file_bytes;
+    if (needed > max_bytes)
+        throw Error(where, "the texture (" + std::to_string(width) + "x" + std::to_string(height) +
+                               ") needs about " + std::to_string(needed >> 20) +
+                               " MiB, more than the " + std::to_string(max_bytes >> 20) +
+                               " MiB left of brougham's memory budget (--memory-limit)");
 }
 
 // OIIO's ImageBufAlgo::compare over two w×h×channels float buffers.

@@ -15,6 +15,7 @@
 #include <string_view>
 
 #include "brougham/core/diagnostics.hpp"
+#include "image/big_endian.hpp"
 
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
@@ -29,13 +30,6 @@
 namespace brougham {
 
 namespace {
-
-std::uint32_t big_endian(std::string_view bytes, std::size_t at) {
-    std::uint32_t value = 0;
-    for (std::size_t i = 0; i < 4; ++i)
-        value = value << 8 | static_cast<unsigned char>(bytes[at + i]);
-    return value;
-}
 
 struct PngChunks {
     int bit_depth = 0, colour_type = 0;
@@ -54,7 +48,7 @@ std::optional<PngChunks> png_chunks(std::string_view bytes) {
     chunks.colour_type = static_cast<unsigned char>(bytes[25]);
     std::size_t at = 8;
     while (at + 8 <= bytes.size()) {
-        const std::uint32_t length = big_endian(bytes, at);
+        const std::uint32_t length = big_endian32(bytes, at);
         const std::string_view type = bytes.substr(at + 4, 4);
         if (type == "IDAT" || type == "IEND") break;
         if (type == "tRNS") chunks.trns = true;
@@ -131,15 +125,8 @@ std::optional<oiio_plugin::TexturePixels> decode_png_texture(const std::string& 
     oiio_plugin::TexturePixels pixels;
     if (!stbi_info_from_memory(data, size, &pixels.width, &pixels.height, &pixels.channels))
         throw Error(where, "cannot read texture: " + reason_of(stbi_failure_reason()));
-    const std::uint64_t needed =
-        oiio_plugin::texture_memory_bytes(pixels.width, pixels.height, pixels.channels) +
-        bytes.size();
-    if (needed > max_bytes)
-        throw Error(where, "the texture (" + std::to_string(pixels.width) + "x" +
-                               std::to_string(pixels.height) + ") needs about " +
-                               std::to_string(needed >> 20) + " MiB, more than the " +
-                               std::to_string(max_bytes >> 20) +
-                               " MiB left of brougham's memory budget (--memory-limit)");
+    oiio_plugin::check_texture_budget(where, pixels.width, pixels.height, pixels.channels,
+                                      bytes.size(), max_bytes);
 
     // The channels as decoded: a tRNS chunk adds alpha to a gray or RGB file after the header.
     const std::size_t count = std::size_t(pixels.width) * std::size_t(pixels.height);

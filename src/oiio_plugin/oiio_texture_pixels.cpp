@@ -31,14 +31,8 @@ TexturePixels read_texture_pixels(const std::string& bytes, const std::filesyste
     pixels.is_float = spec.format.is_floating_point();
     const std::size_t count =
         std::size_t(pixels.width) * std::size_t(pixels.height) * std::size_t(pixels.channels);
-    const std::uint64_t needed =
-        texture_memory_bytes(pixels.width, pixels.height, pixels.channels) + bytes.size();
-    if (needed > max_bytes)
-        throw Error(where, "the texture (" + std::to_string(pixels.width) + "x" +
-                               std::to_string(pixels.height) + ") needs about " +
-                               std::to_string(needed >> 20) + " MiB, more than the " +
-                               std::to_string(max_bytes >> 20) +
-                               " MiB left of brougham's memory budget (--memory-limit)");
+    check_texture_budget(where, pixels.width, pixels.height, pixels.channels, bytes.size(),
+                         max_bytes);
     bool ok;
     if (pixels.is_8bit) {
         pixels.codes.resize(count);
