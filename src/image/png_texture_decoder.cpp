@@ -2,8 +2,9 @@
 // PNG format, beside image_header.cpp's own copy.
 //
 // Debian 12 ships stb_image 2.27. Of the memory-safety bugs fixed upstream after it, the one in
-// its PNG path is the heap overflow in stbi__convert_16_to_8 (nothings/stb issues 1166, 1307,
-// 1437), reached when a 16-bit PNG is read through the 8-bit API; this file reads a file whose
+// its PNG path is the heap overflow in stbi__convert_16_to_8
+// (https://github.com/nothings/stb/issues/1307 and its duplicates), reached when a 16-bit PNG
+// is read through the 8-bit API; this file reads a file whose
 // IHDR (parsed here, before stb sees the bytes) says 16 bits with stbi_load_16_from_memory, so
 // that conversion never runs. The others (JPEG, GIF, PSD, HDR, TGA, PNM decoders) are left out
 // by STBI_ONLY_PNG. tests/fuzz/ fuzzes this decoder on its own (fuzz_png_texture).
