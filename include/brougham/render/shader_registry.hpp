@@ -18,6 +18,12 @@
 // each. A draw of one material range makes the shader from the material (S::from, or the factory
 // given to add) and calls the instantiation once; inside it S is a template parameter of the raster
 // loop as for any built-in shader, so nothing is erased per fragment or per triangle.
+//
+// The width it runs at: a registered shader's fragment code, like the built-in shaders', is
+// compiled for the x86-64 baseline in the program's translation unit, 4 SSE2 lanes a span
+// (span_lanes, raster/shader.hpp). The kernels around it — the depth pass and depth test, the
+// won-pixel scan (raster/detail/tile_kernels.hpp) — are dispatched to the widest SIMD target
+// the CPU has (raster/simd_target.hpp) for every shader alike.
 
 #include <concepts>
 #include <functional>
