@@ -202,9 +202,11 @@ RenderedScene render(const fs::path& dir, const std::string& scene_text) {
     RenderedScene out;
     out.fb = make_framebuffer(scene);
     raster::DrawStats stats;
-    render_scene(scene, assets, RenderSettings{RasterizerKind::reference}, out.fb, stats);
+    render_scene(scene, assets, RenderSettings{.rasterizer = RasterizerKind::reference}, out.fb,
+                 stats);
     Framebuffer tiled = make_framebuffer(scene);
-    render_scene(scene, assets, RenderSettings{RasterizerKind::tiled, 2}, tiled, stats);
+    render_scene(scene, assets, RenderSettings{.rasterizer = RasterizerKind::tiled, .threads = 2},
+                 tiled, stats);
     EXPECT_EQ(tiled.colors(), out.fb.colors());
     out.warnings = diagnostics.warnings();
     return out;

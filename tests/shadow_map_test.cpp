@@ -227,9 +227,10 @@ TEST(ShadowMapScene, BothRasterizersAndEveryThreadCountGiveTheSameBits) {
         for (const int samples : {1, 4}) {
             FloorAndBox s(direction, true, 0.4f);
             s.scene.image.samples = samples;
-            const Framebuffer expected = s.render({RasterizerKind::reference});
+            const Framebuffer expected = s.render({.rasterizer = RasterizerKind::reference});
             for (const int threads : {1, 2, 3}) {
-                const Framebuffer got = s.render({RasterizerKind::tiled, threads});
+                const Framebuffer got =
+                    s.render({.rasterizer = RasterizerKind::tiled, .threads = threads});
                 ASSERT_EQ(0, std::memcmp(expected.colors().data(), got.colors().data(),
                                          expected.colors().size() * sizeof(glm::vec4)))
                     << direction.x << " " << samples << "x, " << threads << " threads";
