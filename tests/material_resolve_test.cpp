@@ -202,11 +202,13 @@ RenderedScene render(const fs::path& dir, const std::string& scene_text) {
     RenderedScene out;
     out.fb = make_framebuffer(scene);
     raster::DrawStats stats;
-    render_scene(scene, assets, RenderSettings{.rasterizer = RasterizerKind::reference}, out.fb,
-                 stats);
+    RenderSettings settings;
+    settings.rasterizer = RasterizerKind::reference;
+    render_scene(scene, assets, settings, out.fb, stats);
     Framebuffer tiled = make_framebuffer(scene);
-    render_scene(scene, assets, RenderSettings{.rasterizer = RasterizerKind::tiled, .threads = 2},
-                 tiled, stats);
+    settings.rasterizer = RasterizerKind::tiled;
+    settings.threads = 2;
+    render_scene(scene, assets, settings, tiled, stats);
     EXPECT_EQ(tiled.colors(), out.fb.colors());
     out.warnings = diagnostics.warnings();
     return out;

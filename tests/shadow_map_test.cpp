@@ -227,10 +227,13 @@ TEST(ShadowMapScene, BothRasterizersAndEveryThreadCountGiveTheSameBits) {
         for (const int samples : {1, 4}) {
             FloorAndBox s(direction, true, 0.4f);
             s.scene.image.samples = samples;
-            const Framebuffer expected = s.render({.rasterizer = RasterizerKind::reference});
+            RenderSettings settings;
+            settings.rasterizer = RasterizerKind::reference;
+            const Framebuffer expected = s.render(settings);
+            settings.rasterizer = RasterizerKind::tiled;
             for (const int threads : {1, 2, 3}) {
-                const Framebuffer got =
-                    s.render({.rasterizer = RasterizerKind::tiled, .threads = threads});
+                settings.threads = threads;
+                const Framebuffer got = s.render(settings);
                 ASSERT_EQ(0, std::memcmp(expected.colors().data(), got.colors().data(),
                                          expected.colors().size() * sizeof(glm::vec4)))
                     << direction.x << " " << samples << "x, " << threads << " threads";
