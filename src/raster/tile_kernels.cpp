@@ -41,8 +41,7 @@ public:
     // passed[y − tile.y0] at x − tile.x0.
     RowDepthTest(const DepthPassTriangle& tri, std::uint32_t id, const TileRect& tile,
                  const RenderTarget& target, std::uint32_t* winners, std::uint64_t* passed)
-        : tri_(tri)
-        , tile_(tile)
+        : tile_(tile)
         , target_(target)
         , winners_(winners)
         , passed_(passed)
@@ -88,9 +87,9 @@ public:
                     hn::IfThenElse(hn::RebindMask(du_, passed), winner_, hn::LoadU(du_, won)), du_,
                     won);
             } else {
-                std::uint8_t bits[8] = {};
-                hn::StoreMaskBits(df_, passed, bits);
-                passed_[y - tile_.y0] |= std::uint64_t(bits[0]) << (bx + i - tile_.x0);
+                std::uint8_t passed_bits[8] = {};
+                hn::StoreMaskBits(df_, passed, passed_bits);
+                passed_[y - tile_.y0] |= std::uint64_t(passed_bits[0]) << (bx + i - tile_.x0);
             }
         }
     }
@@ -101,7 +100,6 @@ private:
     FloatLanes df_;
     UintLanes du_;
     IntLanes di_;
-    const DepthPassTriangle& tri_;
     const TileRect& tile_;
     const RenderTarget& target_;
     std::uint32_t* winners_;
