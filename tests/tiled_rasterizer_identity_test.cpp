@@ -368,7 +368,10 @@ TEST(TiledRasterizerIdentity, EverySimdTargetGivesTheReferenceBits) {
     }
     raster::use_simd_target("best");
     EXPECT_EQ(raster::simd_target_in_use(), targets.front());
+    raster::use_simd_target("scalar");
     EXPECT_THROW(raster::use_simd_target("mmx"), std::invalid_argument);
+    EXPECT_EQ(raster::simd_target_in_use(), "scalar") << "a bad name changes nothing";
+    raster::use_simd_target("best");
 }
 
 // Triangles exactly on tile boundaries and spanning many tiles, on a viewport that is not a

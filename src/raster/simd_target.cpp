@@ -60,6 +60,7 @@ std::string simd_target_in_use() {
 }
 
 void use_simd_target(std::string_view name) {
+    const std::int64_t chosen = hwy::SupportedTargets();
     const std::vector<std::int64_t> targets = cpu_targets();
     if (name.empty() || name == "best") return; // cpu_targets() restored the CPU's own set
     std::string available;
@@ -70,6 +71,8 @@ void use_simd_target(std::string_view name) {
         }
         available += (available.empty() ? "" : ", ") + name_of(target);
     }
+    // A name it cannot run leaves the choice as it was.
+    hwy::SetSupportedTargetsForTest(chosen == hwy::SupportedTargets() ? 0 : chosen);
     throw std::invalid_argument(
         "'" + std::string(name) +
         "' is not a SIMD target this build runs on this CPU (it has: " + available + ", or best)");

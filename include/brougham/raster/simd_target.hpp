@@ -24,7 +24,8 @@ std::vector<std::string> available_simd_targets();
 std::string simd_target_in_use();
 
 // Makes the kernels run at `name`, one of available_simd_targets(); "best" (or "") chooses the
-// best again. Throws std::invalid_argument naming the available targets for any other name.
+// best again. Throws std::invalid_argument naming the available targets for any other name,
+// and leaves the target as it was.
 // Process-wide, as Highway's dispatch is: call it before drawing, not while a frame is drawn.
 void use_simd_target(std::string_view name);
 
