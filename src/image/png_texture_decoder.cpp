@@ -35,7 +35,8 @@ namespace {
 struct PngChunks {
     int bit_depth = 0, colour_type = 0;
     bool trns = false, gama = false;
-    std::size_t plte_at = 0; // the PLTE chunk's length field, or 0
+    bool empty_first_idat = false; // the first IDAT chunk holds no bytes
+    std::size_t plte_at = 0;       // the PLTE chunk's length field, or 0
     std::uint32_t plte_length = 0;
 };
 
@@ -51,7 +52,10 @@ std::optional<PngChunks> png_chunks(std::string_view bytes) {
     while (at + 8 <= bytes.size()) {
         const std::uint32_t length = big_endian32(bytes, at);
         const std::string_view type = bytes.substr(at + 4, 4);
-        if (type == "IDAT" || type == "IEND") break;
+        if (type == "IDAT" || type == "IEND") {
+            chunks.empty_first_idat = type == "IDAT" && length == 0;
+            break;
+        }
         if (type == "tRNS") chunks.trns = true;
         if (type == "gAMA") chunks.gama = true;
         if (type == "PLTE" && !chunks.plte_at) {
@@ -115,6 +119,10 @@ std::optional<oiio_plugin::TexturePixels> decode_png_texture(const std::string& 
     const std::optional<PngChunks> chunks = png_chunks(bytes);
     if (!chunks || bytes.size() > std::size_t(INT_MAX)) return std::nullopt;
     const bool has_alpha = chunks->colour_type == 4 || chunks->colour_type == 6 || chunks->trns;
+    // stb_image 2.27 copies a first IDAT of no bytes through its still-null buffer
+    // (memcpy(NULL, …, 0): undefined behaviour, which fuzz_png_texture found); libpng, in the
+    // plugin, reads such a file.
+    if (chunks->empty_first_idat) return std::nullopt;
     if (has_alpha && chunks->gama) return std::nullopt;
 
     const FileLoc where{path.string()};

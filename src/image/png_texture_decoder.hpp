@@ -7,7 +7,8 @@
 // 8-bit codes, 16-bit files as floats v / 65535; palettes and tRNS expanded to RGB(A), gray
 // below 8 bits scaled to 8; and alpha associated as OpenImageIO's PNG reader does without a
 // gAMA chunk (c = c·a / max, truncated, in the file's integer type). A PNG with alpha and a
-// gAMA chunk is left to the plugin, which associates alpha in that gamma's linear space.
+// gAMA chunk is left to the plugin, which associates alpha in that gamma's linear space; so is
+// a PNG whose first IDAT chunk is empty, which stb_image 2.27 mishandles (png_texture_decoder.cpp).
 
 #include <cstdint>
 #include <filesystem>
