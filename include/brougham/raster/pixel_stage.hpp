@@ -65,6 +65,35 @@ std::optional<glm::vec4> shade_at(const S& shader, const SetupTriangle<N>& tri, 
     return shader.fragment(fragment); // a glm::vec4 converts: never discarded
 }
 
+// The early depth test of pixel (x, y) at every sample: returns the covered samples nearer
+// than the target's, and each tested sample's depth in `depth`.
+template <int N>
+std::uint32_t test_sample_depths(const SetupTriangle<N>& tri, int x, int y, std::uint32_t covered,
+                                 const RenderTarget& target, float (&depth)[4]) {
+    const auto pattern = sample_pattern(target.samples);
+    const std::size_t first_sample = target.pixel(x, y) * std::size_t(target.samples);
+    std::uint32_t passed = 0;
+    for (int s = 0; s < target.samples; ++s) {
+        if (!(covered & (1u << s))) continue;
+        depth[s] = depth_at(tri, sample_x(x, pattern[s]), sample_y(y, pattern[s]));
+        if (depth[s] < target.depths[first_sample + s]) passed |= 1u << s;
+    }
+    return passed;
+}
+
+// Writes depth, colour and object id of pixel (x, y)'s samples in `passed`.
+inline void write_samples(int x, int y, std::uint32_t passed, const float (&depth)[4],
+                          const glm::vec4& color, std::uint32_t object_id,
+                          const RenderTarget& target) {
+    const std::size_t first_sample = target.pixel(x, y) * std::size_t(target.samples);
+    for (int s = 0; s < target.samples; ++s) {
+        if (!(passed & (1u << s))) continue;
+        target.depths[first_sample + s] = depth[s];
+        target.colors[first_sample + s] = color;
+        target.object_ids[first_sample + s] = object_id;
+    }
+}
+
 template <Shader S, int N>
 void shade_pixel(const S& shader, const SetupTriangle<N>& tri, int x, int y, std::uint32_t covered,
                  const DrawSettings& settings, const RenderTarget& target,
@@ -88,27 +117,14 @@ void shade_pixel(const S& shader, const SetupTriangle<N>& tri, int x, int y, std
     }
 
     // Early depth test, per covered sample.
-    const auto pattern = sample_pattern(target.samples);
-    const std::size_t first_sample = pixel * std::size_t(target.samples);
     float depth[4];
-    std::uint32_t passed = 0;
-    for (int s = 0; s < target.samples; ++s) {
-        if (!(covered & (1u << s))) continue;
-        depth[s] = depth_at(tri, sample_x(x, pattern[s]), sample_y(y, pattern[s]));
-        if (depth[s] < target.depths[first_sample + s]) passed |= 1u << s;
-    }
+    const std::uint32_t passed = test_sample_depths(tri, x, y, covered, target, depth);
     if (!passed) return;
 
     // Shade once, at the pixel centre.
     const std::optional<glm::vec4> color = shade_at(shader, tri, float(x) + 0.5f, float(y) + 0.5f);
     if (!color) return; // discarded: no depth, no colour
-
-    for (int s = 0; s < target.samples; ++s) {
-        if (!(passed & (1u << s))) continue;
-        target.depths[first_sample + s] = depth[s];
-        target.colors[first_sample + s] = *color;
-        target.object_ids[first_sample + s] = settings.object_id;
-    }
+    write_samples(x, y, passed, depth, *color, settings.object_id, target);
 }
 
 // The three steps of shade_pixel at 1× for the span of pixels (x0 + i, y), i in

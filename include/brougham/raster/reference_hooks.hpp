@@ -29,7 +29,6 @@
 #include "brougham/raster/fixed_point.hpp"
 #include "brougham/raster/pixel_stage.hpp"
 #include "brougham/raster/render_target.hpp"
-#include "brougham/raster/sample_pattern.hpp"
 #include "brougham/raster/shader.hpp"
 #include "brougham/raster/triangle_setup.hpp"
 
@@ -105,17 +104,9 @@ void shade_pixel_with_hook(const ReferenceRasterHooks& hooks, const S& shader,
                            const DrawSettings& settings, const RenderTarget& target,
                            std::uint64_t& fragments) {
     ++fragments;
-    const std::size_t pixel = target.pixel(x, y);
-    ++target.overdraw[pixel];
-    const auto pattern = sample_pattern(target.samples);
-    const std::size_t first_sample = pixel * std::size_t(target.samples);
+    ++target.overdraw[target.pixel(x, y)];
     float depth[4];
-    std::uint32_t passed = 0;
-    for (int s = 0; s < target.samples; ++s) {
-        if (!(covered & (1u << s))) continue;
-        depth[s] = depth_at(tri, sample_x(x, pattern[s]), sample_y(y, pattern[s]));
-        if (depth[s] < target.depths[first_sample + s]) passed |= 1u << s;
-    }
+    const std::uint32_t passed = test_sample_depths(tri, x, y, covered, target, depth);
     if (!passed) return;
 
     // The shading point, the pixel centre, in sub-pixel units and in pixels.
@@ -144,12 +135,7 @@ void shade_pixel_with_hook(const ReferenceRasterHooks& hooks, const S& shader,
     }
     const std::optional<glm::vec4> color = shader.fragment(f);
     if (!color) return; // discarded: no depth, no colour
-    for (int s = 0; s < target.samples; ++s) {
-        if (!(passed & (1u << s))) continue;
-        target.depths[first_sample + s] = depth[s];
-        target.colors[first_sample + s] = *color;
-        target.object_ids[first_sample + s] = settings.object_id;
-    }
+    write_samples(x, y, passed, depth, *color, settings.object_id, target);
 }
 
 // The reference rasterizer's raster and pixel stages for one set-up triangle with `hooks`:
