@@ -38,6 +38,12 @@ std::vector<std::int64_t> runnable_targets() {
     return targets;
 }
 
+// Puts back the choice that was in force when SupportedTargets() returned `chosen` (before
+// cpu_targets() cleared it): none when it was the CPU's own set.
+void restore_choice(std::int64_t chosen) {
+    hwy::SetSupportedTargetsForTest(chosen == hwy::SupportedTargets() ? 0 : chosen);
+}
+
 // What the CPU runs, whatever use_simd_target chose before.
 std::vector<std::int64_t> cpu_targets() {
     hwy::SetSupportedTargetsForTest(0); // the CPU's own set
@@ -50,7 +56,7 @@ std::vector<std::string> available_simd_targets() {
     const std::int64_t chosen = hwy::SupportedTargets();
     std::vector<std::string> names;
     for (const std::int64_t target : cpu_targets()) names.push_back(name_of(target));
-    hwy::SetSupportedTargetsForTest(chosen == hwy::SupportedTargets() ? 0 : chosen);
+    restore_choice(chosen);
     return names;
 }
 
@@ -72,7 +78,7 @@ void use_simd_target(std::string_view name) {
         available += (available.empty() ? "" : ", ") + name_of(target);
     }
     // A name it cannot run leaves the choice as it was.
-    hwy::SetSupportedTargetsForTest(chosen == hwy::SupportedTargets() ? 0 : chosen);
+    restore_choice(chosen);
     throw std::invalid_argument(
         "'" + std::string(name) +
         "' is not a SIMD target this build runs on this CPU (it has: " + available + ", or best)");
