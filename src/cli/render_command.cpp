@@ -217,7 +217,7 @@ void check_outputs(const FramePlan& plan, const Scene& scene) {
         return;
     }
     const std::filesystem::path first = plan.output_of(plan.range.first);
-    if (image_format_of(first) == ImageFormat::unknown)
+    if (plan.format() == ImageFormat::unknown)
         throw UsageError(
             "-o " + plan.pattern +
             ": unknown image format (use .png, .exr, .tif, .hdr, .jpg, .bmp, .tga or .ppm)");
@@ -321,6 +321,8 @@ void render_frames(const RenderOptions& options, const FramePlan& plan, const Sc
     Rgb8Image rgb8;
     const FrameBuffers buffers{fb ? &*fb : nullptr, needs.image ? &image : nullptr,
                                needs.rgb8 ? &rgb8 : nullptr};
+    // The same for every frame (frame_render.hpp), and no resolve touches it.
+    image.metadata = rgb8.metadata = frame_metadata(settings, hash);
     ms["draw"] = ms["resolve"] = ms["write"] = 0;
     const std::size_t total = plan.frames.size();
     const bool per_frame_lines = total > 1 && !console.terminal();
@@ -362,7 +364,6 @@ void render_frames(const RenderOptions& options, const FramePlan& plan, const Sc
         throw_if_stop_requested(stop); // the frame in progress is abandoned, nothing written
         warn_if_empty(frame_stats, posed, assets, frame, total > 1, diagnostics);
         flush_warnings(diagnostics, console);
-        image.metadata = rgb8.metadata = frame_metadata(settings, hash);
         const WriteSummary frame_written =
             plan.to_stdout ? write_to_stdout([&](const std::filesystem::path& file) {
                 return write_view(options.view, posed, assets, buffers, file);
