@@ -13,9 +13,7 @@
 // pixel has several samples (at 1× a pixel's colour follows from the last sample written, so
 // a later pass resolves only the pixels it drew; raster/resolve.hpp, resolve_tile).
 
-#include <cstddef>
 #include <cstdint>
-#include <new>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -41,24 +39,6 @@ private:
     std::vector<float> depths_;
     std::vector<glm::vec4> colors_;
 };
-
-// Allocates on a 64-byte cache line: a tile row starts on one (64 pixels of 4-byte values are
-// 256 bytes), so the kernels' 8-lane block rows (32 bytes on the tile's 8-pixel grid) never
-// straddle two lines.
-template <class T>
-struct CacheLineAllocator {
-    using value_type = T;
-    static constexpr std::align_val_t alignment{64};
-    CacheLineAllocator() = default;
-    template <class U>
-    CacheLineAllocator(const CacheLineAllocator<U>&) {}
-    T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), alignment)); }
-    void deallocate(T* p, std::size_t) { ::operator delete(p, alignment); }
-    friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
-};
-
-template <class T>
-using CacheLineVector = std::vector<T, CacheLineAllocator<T>>;
 
 class TileSamples {
 public:
@@ -87,9 +67,9 @@ public:
     std::uint32_t take_ids(std::uint64_t count);
 
 private:
-    CacheLineVector<glm::vec4> colors_;
-    CacheLineVector<float> depths_, since_;
-    CacheLineVector<std::uint32_t> ids_, overdraw_, winners_;
+    std::vector<glm::vec4> colors_;
+    std::vector<float> depths_, since_;
+    std::vector<std::uint32_t> ids_, overdraw_, winners_;
     std::uint32_t next_id_ = 1; // winners_ starts at 0: no id
 };
 
