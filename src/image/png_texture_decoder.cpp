@@ -88,7 +88,10 @@ std::string reason_of(const char* stb_reason) {
 // refuses the file itself.
 std::string with_full_palette(const std::string& bytes, const PngChunks& chunks) {
     const std::uint32_t n = chunks.plte_length;
-    if (!chunks.plte_at || n % 3 != 0 || n > 768 || n > bytes.size() - chunks.plte_at - 12)
+    // The chunk's 12 bytes of length, type and CRC and its entries must all be in the file
+    // (checked without unsigned wrap-around: a file may end inside the chunk).
+    if (!chunks.plte_at || n % 3 != 0 || n > 768 || chunks.plte_at + 12 > bytes.size() ||
+        n > bytes.size() - chunks.plte_at - 12)
         return {};
     std::string out = bytes.substr(0, chunks.plte_at);
     for (const int shift : {24, 16, 8, 0}) out += char((768u >> shift) & 0xff);
