@@ -409,6 +409,26 @@ TEST(HostileParsers, ObjIndicesAreWholeNumbersThatFitAnInt) {
     }
 }
 
+// tinyobjloader accumulates a number's exponent in an int (assets/tinyobj_number_guard.hpp).
+TEST(HostileParsers, ObjAndMtlNumbersWithAnExponentPastIntAreLocatedErrors) {
+    TempDir dir;
+    const std::string face = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    write_file(dir.path / "v.obj", "v 0 0 0\nv 1 0 0\n  v 0 -.7e2147483648 0\nf 1 2 3\n");
+    write_file(dir.path / "comment.obj", "# 1e99999999999 in a comment is not read\n" + face);
+    write_file(dir.path / "m.obj", "mtllib m.mtl\nusemtl a\n" + face);
+    write_file(dir.path / "m.mtl", "newmtl a\r\nKd 1 0 1E+0002147483649\r\n");
+    for (const char* mesh : {"v.obj", "comment.obj", "m.obj"})
+        write_file(dir.path / (std::string(mesh) + ".toml"), scene_text(mesh));
+    expect_case(dir, "render v.obj.toml -o o.png",
+                {1, error("v.obj:3:7: number '-.7e2147483648' has an exponent past 2147483647 (no "
+                          "float has one); named by object.0.mesh at v.obj.toml:8:8")});
+    expect_case(dir, "render comment.obj.toml -o o.png --strict", {0, ""});
+    expect_case(
+        dir, "render m.obj.toml -o o.png",
+        {1, error("./m.mtl:2:8: number '1E+0002147483649' has an exponent past 2147483647 (no "
+                  "float has one); named by object.0.mesh at m.obj.toml:8:8")});
+}
+
 // ---- Batch systems ---------------------------------------------------------------------------
 
 TEST(HostileBatch, SigtermAndSighupEndARenderByTheSignalLeavingNoTemporaryFile) {

@@ -15,6 +15,7 @@
 #include <tiny_obj_loader.h>
 
 #include "assets/obj_text.hpp"
+#include "assets/tinyobj_number_guard.hpp"
 #include "brougham/core/file_ledger.hpp"
 #include "brougham/core/stopwatch.hpp"
 
@@ -29,7 +30,7 @@ namespace fs = std::filesystem;
 // in the command's ledger. Remembers which file each material came from so that its texture
 // paths resolve relative to that MTL. A missing MTL stays tinyobjloader's warning (its faces
 // show the checker); one that exists but cannot be read (a FIFO, a folder, no permission) is
-// an Error naming it.
+// an Error naming it, as is a number tinyobjloader cannot read (assets/tinyobj_number_guard.hpp).
 class RecordingMaterialReader final : public tinyobj::MaterialReader {
 public:
     struct Source {
@@ -56,7 +57,9 @@ public:
         }
         RegularFile mtl = read_input(file, "MTL", "a material file the scene uses", diagnostics_);
         const std::size_t bom = std::string_view(mtl.bytes).starts_with("\xEF\xBB\xBF") ? 3 : 0;
-        std::istringstream stream(mtl.bytes.substr(bom));
+        const std::string_view text = std::string_view(mtl.bytes).substr(bom);
+        check_number_exponents(text, file.string());
+        std::istringstream stream{std::string(text)};
         const std::size_t before = materials->size();
         tinyobj::LoadMtl(names, materials, &stream, warn, err);
         sources.push_back({before, materials->size(), file, mtl_name});

@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "assets/polygon_triangulation.hpp"
+#include "assets/tinyobj_number_guard.hpp"
 #include "brougham/core/allocation_budget.hpp"
 #include "brougham/core/diagnostics.hpp"
 
@@ -212,6 +213,7 @@ PreparedObjText ObjTextPass::run() {
     // Lines pass through unchanged in runs: `kept_from` is where the run not yet copied to `out`
     // starts, and only a line that changes (or the end) copies the run before it.
     std::size_t kept_from = text.starts_with("\xEF\xBB\xBF") ? 3 : 0; // a UTF-8 byte order mark
+    check_number_exponents(text.substr(kept_from), file_);
     const auto copy_kept_run = [&](std::size_t until) {
         out.append(text.substr(kept_from, until - kept_from));
     };

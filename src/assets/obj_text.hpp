@@ -19,6 +19,8 @@
 //   (file_line). The text then grows by about 30 bytes per triangle, reserved from the
 //   memory budget first. Faces with at most that many corners, every ordinary mesh's, keep
 //   tinyobjloader's triangulation (the quad rule, its ear clipping) exactly.
+// - A number with an exponent past int's range is an Error at its line and column
+//   (assets/tinyobj_number_guard.hpp: tinyobjloader's reader overflows on it).
 // - `vw` (skin weight) lines are emptied: brougham draws no skins, and tinyobjloader 2.0.0rc10
 //   converts a joint id to int without a range check (undefined behaviour for 1e30 or inf;
 //   found by fuzz_obj, tests/fuzz/regressions/obj/).
