@@ -93,19 +93,16 @@ SetupOutcome setup_triangle(const ClipVertex<N>& c0, const ClipVertex<N>& c1,
     const std::array<const ClipVertex<N>*, 3> in{&c0, &c1, &c2};
     const float half_w = 0.5f * float(viewport.width), half_h = 0.5f * float(viewport.height);
 
-    // 1–2. Perspective divide, viewport transform (y flips to point down), snap.
+    // 1–2. Perspective divide, viewport transform (y flips to point down), snap. Depth and 1/w
+    // wait until the triangle survives the area and cull tests: most culled triangles never
+    // need them.
     std::array<FixedPoint2, 3> snapped;
-    std::array<float, 3> z, inv_w;
     for (int i = 0; i < 3; ++i) {
         const glm::vec4& p = in[i]->position;
         if (!(p.w > 0)) return SetupOutcome::degenerate; // only reachable through bad matrices
         const float x = p.x / p.w * half_w + half_w;
         const float y = half_h - p.y / p.w * half_h;
-        z[i] = p.z / p.w * 0.5f + 0.5f;
-        inv_w[i] = 1.0f / p.w;
-        if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z[i]) ||
-            !std::isfinite(inv_w[i]))
-            return SetupOutcome::nonfinite;
+        if (!std::isfinite(x) || !std::isfinite(y)) return SetupOutcome::nonfinite;
         snapped[i] = {std::llrint(x * float(subpixel_scale)),
                       std::llrint(y * float(subpixel_scale))};
     }
@@ -120,6 +117,14 @@ SetupOutcome setup_triangle(const ClipVertex<N>& c0, const ClipVertex<N>& c1,
     if ((cull == FaceCull::back && !front) || (cull == FaceCull::front && front))
         return SetupOutcome::culled;
     out.front_facing = front;
+
+    std::array<float, 3> z, inv_w;
+    for (int i = 0; i < 3; ++i) {
+        const glm::vec4& p = in[i]->position;
+        z[i] = p.z / p.w * 0.5f + 0.5f;
+        inv_w[i] = 1.0f / p.w;
+        if (!std::isfinite(z[i]) || !std::isfinite(inv_w[i])) return SetupOutcome::nonfinite;
+    }
 
     // 5. Clockwise on screen, so every edge function is positive inside.
     std::array<int, 3> order{0, 1, 2};
