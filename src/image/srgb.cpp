@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "brougham/math/portable_math.hpp"
+#include "image/srgb_encode_table.hpp"
 
 namespace brougham {
 
@@ -51,22 +52,11 @@ constexpr Thresholds build_thresholds() {
     return thresholds;
 }
 
-// The encoder: the thresholds, and for each float "bucket" (floats in [0, 1) sharing their
-// top 16 bits: sign, exponent and 7 mantissa bits) the code of the bucket's smallest float.
-// A value's code is its bucket's code plus the thresholds inside the bucket at or below it —
-// rarely more than one step — so encoding is a table load and a short scan, with exactly the
-// result of counting thresholds.
-constexpr std::uint32_t bucket_shift = 16;
-constexpr std::size_t bucket_count = std::bit_cast<std::uint32_t>(1.0f) >> bucket_shift;
+constexpr std::uint32_t bucket_shift = srgb_bucket_shift;
+constexpr std::size_t bucket_count = srgb_bucket_count;
 
-// thresholds[255] is +inf, a sentinel no value below 1 reaches, so a step needs no bound check.
-struct EncodeTable {
-    std::array<float, 256> thresholds;
-    std::array<std::uint8_t, bucket_count> bucket_code;
-};
-
-constexpr EncodeTable build_encode_table() {
-    EncodeTable t{};
+constexpr SrgbEncodeTable build_encode_table() {
+    SrgbEncodeTable t{};
     const Thresholds thresholds = build_thresholds();
     for (std::size_t k = 0; k < thresholds.size(); ++k) t.thresholds[k] = thresholds[k];
     t.thresholds[255] = std::numeric_limits<float>::infinity();
@@ -81,7 +71,7 @@ constexpr EncodeTable build_encode_table() {
 
 // The most thresholds inside one bucket above its first float: the steps an encode may take
 // past its bucket's code.
-constexpr int most_steps_in_a_bucket(const EncodeTable& t) {
+constexpr int most_steps_in_a_bucket(const SrgbEncodeTable& t) {
     std::array<int, bucket_count> steps{};
     for (std::size_t k = 0; k < 255; ++k) {
         const std::uint32_t bits = std::bit_cast<std::uint32_t>(t.thresholds[k]);
@@ -104,23 +94,16 @@ constexpr DecodeTable build_decode_table() {
     return t;
 }
 
-// Both tables are baked into the executable by the compiler: no start-up work, and no libm.
-constexpr EncodeTable encode_table = build_encode_table();
 constexpr DecodeTable decode_table = build_decode_table();
 
-// At most one step past a bucket's code, so the encode is two loads and a compare, no branch
-// on the value beyond the range checks.
-static_assert(most_steps_in_a_bucket(encode_table) <= 1);
-
-std::uint8_t encode_with(const EncodeTable& table, float linear) {
-    if (!(linear > 0.0f)) return 0; // also NaN
-    if (linear >= 1.0f) return 255;
-    const std::uint32_t bits = std::bit_cast<std::uint32_t>(linear);
-    const unsigned code = table.bucket_code[bits >> bucket_shift];
-    return std::uint8_t(code + unsigned(table.thresholds[code] <= linear));
-}
-
 } // namespace
+
+// Both tables are baked into the executable by the compiler: no start-up work, and no libm.
+extern constexpr SrgbEncodeTable srgb_encode_table = build_encode_table();
+
+// At most one step past a bucket's code, so the encode is two loads and a compare, no branch
+// on the value beyond the range checks (srgb_encode_table.hpp's encode_srgb_with).
+static_assert(most_steps_in_a_bucket(srgb_encode_table) <= 1);
 
 double srgb_from_linear_exact(double linear) {
     return srgb_from_linear(linear);
@@ -131,7 +114,7 @@ double linear_from_srgb_exact(double encoded) {
 }
 
 std::uint8_t encode_srgb(float linear) {
-    return encode_with(encode_table, linear);
+    return encode_srgb_with(srgb_encode_table, linear);
 }
 
 float decode_srgb(std::uint8_t code) {
@@ -152,7 +135,7 @@ std::size_t encode_pixels(std::span<const glm::vec3> pixels, float exposure_stop
                           PixelEncoding encoding, std::span<std::uint8_t> out) {
     if (out.size() != pixels.size() * 3)
         throw std::invalid_argument("encode_pixels: output must hold 3 bytes per pixel");
-    const EncodeTable& table = encode_table;
+    const SrgbEncodeTable& table = srgb_encode_table;
     const float scale = exposure_scale(exposure_stops);
     std::size_t nan_count = 0;
     for (std::size_t i = 0; i < pixels.size(); ++i) {
@@ -160,24 +143,10 @@ std::size_t encode_pixels(std::span<const glm::vec3> pixels, float exposure_stop
             const float value = pixels[i][c] * scale;
             if (std::isnan(value)) ++nan_count;
             out[3 * i + std::size_t(c)] = encoding == PixelEncoding::srgb
-                                              ? encode_with(table, value)
+                                              ? encode_srgb_with(table, value)
                                               : quantize_unorm8(value);
         }
     }
-    return nan_count;
-}
-
-std::size_t encode_srgb_rgba(std::span<const glm::vec4> colors, float scale,
-                             std::span<std::uint8_t> out) {
-    if (out.size() != colors.size() * 3)
-        throw std::invalid_argument("encode_srgb_rgba: output must hold 3 bytes per colour");
-    std::size_t nan_count = 0;
-    for (std::size_t i = 0; i < colors.size(); ++i)
-        for (int c = 0; c < 3; ++c) {
-            const float value = colors[i][c] * scale;
-            nan_count += std::isnan(value);
-            out[3 * i + std::size_t(c)] = encode_with(encode_table, value);
-        }
     return nan_count;
 }
 

@@ -51,7 +51,8 @@ std::size_t encode_pixels(std::span<const glm::vec3> pixels, float exposure_stop
 
 // The same for a row of RGBA colours already scaled by `scale` (2^exposure) here: their RGB
 // into out (3 bytes each, out.size() == 3 · colors.size()), alpha ignored. The resolve's
-// encode of a tile row, one call for the row.
+// encode of a tile row, one call for the row: a SIMD kernel at the CPU's widest width
+// (src/image/srgb_encode_kernel.cpp), with encode_srgb's byte for every component.
 std::size_t encode_srgb_rgba(std::span<const glm::vec4> colors, float scale,
                              std::span<std::uint8_t> out);
 
