@@ -92,7 +92,7 @@ std::string zlib_stored(const std::string& raw) {
 
 struct PngSpec {
     int width = 37, height = 23, bit_depth = 8, colour_type = 2;
-    std::string plte, trns, gama;
+    std::string plte{}, trns{}, gama{};
 };
 
 int samples_per_pixel(int colour_type) {
