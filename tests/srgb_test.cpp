@@ -141,6 +141,17 @@ TEST(SrgbEncodeRgba, EverySimdTargetGivesEncodeSrgbsBytes) {
         colors.push_back(
             {values[i], values[i + 1], values[i + 2], std::numeric_limits<float>::quiet_NaN()});
 
+    // A stretch that the table need not read at all: black, negatives, NaN and saturated.
+    const float outside[] = {0.0f,
+                             -0.0f,
+                             -1.0f,
+                             std::numeric_limits<float>::quiet_NaN(),
+                             1.0f,
+                             2.0f,
+                             -std::numeric_limits<float>::infinity()};
+    for (int i = 0; i < 3 * 40; i += 3)
+        colors.push_back({outside[i % 7], outside[(i + 1) % 7], outside[(i + 2) % 7], 0.0f});
+
     const std::vector<std::string> targets = raster::available_simd_targets();
     for (const std::string& target : targets) {
         raster::use_simd_target(target);

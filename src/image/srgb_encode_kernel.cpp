@@ -39,6 +39,8 @@ HWY_INLINE hn::Vec<hn::RebindToSigned<DF>> encode_lanes(DF df, hn::Vec<DF> linea
     const auto saturated = hn::RebindMask(di, hn::Ge(linear, hn::Set(df, 1.0f)));
     // (0, 1): the lanes the table encodes (a NaN compares false).
     const auto inside = hn::AndNot(saturated, hn::RebindMask(di, hn::Gt(linear, hn::Zero(df))));
+    // No lane to look up (a background of black or of saturated colour): no gathers.
+    if (hn::AllFalse(di, inside)) return hn::IfThenElseZero(saturated, hn::Set(di, 255));
     // The bucket of each lane inside; bucket 0 for the others keeps every read in the table.
     const auto bucket = hn::IfThenElseZero(
         inside, hn::BitCast(di, hn::ShiftRight<srgb_bucket_shift>(hn::BitCast(du, linear))));
