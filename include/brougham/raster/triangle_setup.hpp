@@ -161,14 +161,24 @@ SetupOutcome setup_triangle(const ClipVertex<N>& c0, const ClipVertex<N>& c1,
     };
     out.depth = plane_of(z);
     out.inv_w = plane_of(inv_w);
+    // The varyings' planes: fit_plane's arithmetic on each varying/w, written out over all the
+    // components at once (a loop without branches, which the compiler vectorizes); the planes
+    // of components the shader does not read are then replaced by the zero plane.
+    const ClipVertex<N>& v0 = *in[order[0]];
+    const ClipVertex<N>& v1 = *in[order[1]];
+    const ClipVertex<N>& v2 = *in[order[2]];
+    const float w0 = inv_w[order[0]], w1 = inv_w[order[1]], w2 = inv_w[order[2]];
+    const double dx1 = px[1] - px[0], dx2 = px[2] - px[0];
+    const double dy1 = py[1] - py[0], dy2 = py[2] - py[0];
+    const double ox = double(rx) - px[0], oy = double(ry) - py[0];
     for (int k = 0; k < N; ++k) {
-        if (!(fit & (VaryingMask(1) << k))) {
-            out.varyings[k] = Plane{};
-            continue;
-        }
-        std::array<float, 3> over_w;
-        for (int i = 0; i < 3; ++i) over_w[i] = in[i]->varyings[k] * inv_w[i];
-        out.varyings[k] = plane_of(over_w);
+        const double f0 = v0.varyings[k] * w0, f1 = v1.varyings[k] * w1, f2 = v2.varyings[k] * w2;
+        const double a = ((f1 - f0) * dy2 - (f2 - f0) * dy1) * inv_area;
+        const double b = ((f2 - f0) * dx1 - (f1 - f0) * dx2) * inv_area;
+        const double c = f0 + a * ox + b * oy;
+        const bool fitted = (fit >> k) & 1u;
+        out.varyings[k] = {fitted ? float(a) : 0.0f, fitted ? float(b) : 0.0f,
+                           fitted ? float(c) : 0.0f};
     }
     return SetupOutcome::visible;
 }
