@@ -175,6 +175,21 @@ void expect_random_scenes_match(std::uint32_t first, std::uint32_t last,
     }
 }
 
+// The random scenes take both of the tiled rasterizer's ways to its clip vertices: a soup's
+// vertices each serve one triangle, in index order, and are shaded as their triangles are
+// assembled; a sphere's are shared, and go through the vertex stage first.
+TEST(TiledRasterizerIdentity, RandomScenesTakeBothWaysToTheClipVertices) {
+    int in_index_order = 0, shared = 0;
+    for (std::uint32_t seed = 1; seed <= 240; ++seed)
+        ++(raster::vertices_in_index_order(make_scene(seed).mesh) ? in_index_order : shared);
+    EXPECT_GT(in_index_order, 50);
+    EXPECT_GT(shared, 50);
+    Rng rng(7);
+    Mesh swapped = random_soup(rng, 3);
+    std::swap(swapped.indices[4], swapped.indices[5]);
+    EXPECT_FALSE(raster::vertices_in_index_order(swapped));
+}
+
 TEST(TiledRasterizerIdentity, MatchesReferenceBitForBitOnRandomScenes) {
     expect_random_scenes_match(1, 240, "");
 }

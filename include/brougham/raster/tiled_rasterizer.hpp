@@ -5,7 +5,9 @@
 //   begin_frame     the frame's size, background and outputs (raster/frame_outputs.hpp)
 //   draw            per draw, each stage parallel and each writing its own slots, so the result
 //                   never depends on timing or on the thread count:
-//     vertex stage    vertex chunks in parallel                            (vertex_stage.hpp)
+//     vertex stage    vertex chunks in parallel                            (vertex_stage.hpp);
+//                     none for a mesh whose vertices each serve one triangle in index order,
+//                     whose vertices the primitive stage shades as it assembles each triangle
 //     primitive stage fixed triangle ranges in parallel, each keeping its own set-up triangles
 //                     in submission order                                  (primitive_stage.hpp)
 //     binning         per range, the ids of its triangles into 64×64-pixel tiles
@@ -168,17 +170,22 @@ private:
     template <Shader S, int N>
     void record(const Mesh& mesh, const S& shader, const DrawSettings& settings, DrawStats& stats) {
         Stopwatch timer;
-        const std::size_t vertex_count = mesh.vertex_count();
+        // A mesh whose vertices each serve one triangle has them shaded as the primitive stage
+        // assembles its triangles; any other runs the vertex stage first, once per vertex.
+        const bool shade_in_assembly = vertices_in_index_order(mesh);
         std::vector<ClipVertex<N>>& vertices = vertices_for<N>(); // every slot is written below
-        vertices.resize(vertex_count);
-        tbb::parallel_for(
-            std::size_t(0), (vertex_count + vertices_per_chunk - 1) / vertices_per_chunk,
-            [&](std::size_t chunk) {
-                const IeeeFloatScope ieee;
-                const std::size_t begin = chunk * vertices_per_chunk;
-                const std::size_t end = std::min(vertex_count, begin + vertices_per_chunk);
-                run_vertex_stage(shader, mesh, begin, end, vertices.data());
-            });
+        if (!shade_in_assembly) {
+            const std::size_t vertex_count = mesh.vertex_count();
+            vertices.resize(vertex_count);
+            tbb::parallel_for(
+                std::size_t(0), (vertex_count + vertices_per_chunk - 1) / vertices_per_chunk,
+                [&](std::size_t chunk) {
+                    const IeeeFloatScope ieee;
+                    const std::size_t begin = chunk * vertices_per_chunk;
+                    const std::size_t end = std::min(vertex_count, begin + vertices_per_chunk);
+                    run_vertex_stage(shader, mesh, begin, end, vertices.data());
+                });
+        }
         stats.ms_vertex += timer.lap_ms();
 
         const Viewport viewport{frame_.spec.width, frame_.spec.height};
@@ -209,9 +216,15 @@ private:
                 // Room for every triangle up front: growing by doubling would copy them again.
                 // (A clipped triangle may fan into several; that rare case grows.)
                 range.start<SetupTriangle<N>>(last - first);
-                run_primitive_stage(vertices.data(), mesh.indices.data(), first, last, viewport,
-                                    settings, fit, range.stats,
-                                    [&](const SetupTriangle<N>& tri) { range.push(tri); });
+                const auto keep = [&](const SetupTriangle<N>& tri) { range.push(tri); };
+                if (shade_in_assembly)
+                    run_primitive_stage_of<N>(
+                        [&](std::uint32_t i) { return shade_vertex(shader, mesh, i); },
+                        mesh.indices.data(), first, last, viewport, settings, fit, range.stats,
+                        keep);
+                else
+                    run_primitive_stage(vertices.data(), mesh.indices.data(), first, last, viewport,
+                                        settings, fit, range.stats, keep);
             });
             for (std::size_t r = 0; r < batch_ranges; ++r) stats += ranges[r]->stats;
             stats.ms_clip_setup += timer.lap_ms();

@@ -32,6 +32,16 @@ ClipVertexOf<S> shade_vertex(const S& shader, const Mesh& mesh, std::size_t i) {
     return out;
 }
 
+// Whether triangle t's vertices are 3t, 3t + 1 and 3t + 2 for every t: each vertex serves one
+// triangle, as in a mesh with flat normals. Such a mesh needs no vertex stage of its own: each
+// vertex can be shaded where its triangle is assembled (raster/tiled_rasterizer.hpp), and the
+// clip vertices never make a round trip through memory.
+inline bool vertices_in_index_order(const Mesh& mesh) {
+    for (std::size_t i = 0; i < mesh.indices.size(); ++i)
+        if (mesh.indices[i] != i) return false;
+    return true;
+}
+
 // Vertices [begin, end) of `mesh` into out[begin, end).
 template <Shader S>
 void run_vertex_stage(const S& shader, const Mesh& mesh, std::size_t begin, std::size_t end,
