@@ -1,8 +1,8 @@
 #pragma once
 // Vertex stage: each mesh vertex (SoA arrays) through the shader's vertex() to a ClipVertex.
 
+#include <bit>
 #include <cstddef>
-#include <cstring>
 
 #include "brougham/assets/mesh.hpp"
 #include "brougham/raster/clip_vertex.hpp"
@@ -27,8 +27,10 @@ ClipVertexOf<S> shade_vertex(const S& shader, const Mesh& mesh, std::size_t i) {
     const ShadedVertex<typename S::Varyings> shaded = shader.vertex(fetch_vertex(mesh, i));
     ClipVertexOf<S> out;
     out.position = shaded.clip_position;
+    // By value rather than by memcpy, which reads the shaded vertex back from the stack in
+    // pieces of other sizes than were stored: a store-forwarding stall on every vertex.
     if constexpr (varying_count < typename S::Varyings >> 0)
-        std::memcpy(out.varyings.data(), &shaded.varyings, sizeof out.varyings);
+        out.varyings = std::bit_cast<decltype(out.varyings)>(shaded.varyings);
     return out;
 }
 
