@@ -71,16 +71,27 @@ std::uint32_t coverage_mask(const SetupTriangle<N>& tri, int x, int y, int sampl
 
 namespace detail {
 
-// Fits f = c + a(x − rx) + b(y − ry) through three (x, y, f) points; `inv_area` is
-// 1 / ((x1−x0)(y2−y0) − (x2−x0)(y1−y0)), formed once per triangle: one division serves all its
-// planes (in double, so a and b are within an ulp of the quotient before they round to float).
-inline Plane fit_plane(const std::array<double, 3>& x, const std::array<double, 3>& y,
-                       double inv_area, double f0, double f1, double f2, float rx, float ry) {
-    const double a = ((f1 - f0) * (y[2] - y[0]) - (f2 - f0) * (y[1] - y[0])) * inv_area;
-    const double b = ((f2 - f0) * (x[1] - x[0]) - (f1 - f0) * (x[2] - x[0])) * inv_area;
-    const double c = f0 + a * (double(rx) - x[0]) + b * (double(ry) - y[0]);
-    return {float(a), float(b), float(c)};
-}
+// Fits f = c + a(x − rx) + b(y − ry) through three (x, y, f) points. Made once per triangle
+// from its points, the reference point and `inv_area` = 1 / ((x1−x0)(y2−y0) − (x2−x0)(y1−y0)):
+// one division serves all its planes (in double, so a and b are within an ulp of the quotient
+// before they round to float).
+struct PlaneFit {
+    double dx1, dx2, dy1, dy2; // x1 − x0, x2 − x0, y1 − y0, y2 − y0
+    double ox, oy;             // rx − x0, ry − y0
+    double inv_area;
+
+    static PlaneFit of(const std::array<double, 3>& x, const std::array<double, 3>& y,
+                       double inv_area, float rx, float ry) {
+        return {x[1] - x[0],       x[2] - x[0],       y[1] - y[0], y[2] - y[0],
+                double(rx) - x[0], double(ry) - y[0], inv_area};
+    }
+    Plane operator()(double f0, double f1, double f2) const {
+        const double a = ((f1 - f0) * dy2 - (f2 - f0) * dy1) * inv_area;
+        const double b = ((f2 - f0) * dx1 - (f1 - f0) * dx2) * inv_area;
+        const double c = f0 + a * ox + b * oy;
+        return {float(a), float(b), float(c)};
+    }
+};
 
 } // namespace detail
 
@@ -156,29 +167,26 @@ SetupOutcome setup_triangle(const ClipVertex<N>& c0, const ClipVertex<N>& c1,
     }
     const double inv_area = double(subpixel_scale * subpixel_scale) / double(area2);
     const float rx = out.reference_x(), ry = out.reference_y();
+    const detail::PlaneFit fit_plane = detail::PlaneFit::of(px, py, inv_area, rx, ry);
     const auto plane_of = [&](const std::array<float, 3>& f) {
-        return detail::fit_plane(px, py, inv_area, f[order[0]], f[order[1]], f[order[2]], rx, ry);
+        return fit_plane(f[order[0]], f[order[1]], f[order[2]]);
     };
     out.depth = plane_of(z);
     out.inv_w = plane_of(inv_w);
-    // The varyings' planes: fit_plane's arithmetic on each varying/w, written out over all the
-    // components at once (a loop without branches, which the compiler vectorizes); the planes
-    // of components the shader does not read are then replaced by the zero plane.
+    // The varyings' planes, over all the components in one loop without branches (which the
+    // compiler vectorizes); the planes of components the shader does not read are then
+    // replaced by the zero plane, float by float (a select of the whole Plane keeps the
+    // compiler from vectorizing the loop).
     const ClipVertex<N>& v0 = *in[order[0]];
     const ClipVertex<N>& v1 = *in[order[1]];
     const ClipVertex<N>& v2 = *in[order[2]];
     const float w0 = inv_w[order[0]], w1 = inv_w[order[1]], w2 = inv_w[order[2]];
-    const double dx1 = px[1] - px[0], dx2 = px[2] - px[0];
-    const double dy1 = py[1] - py[0], dy2 = py[2] - py[0];
-    const double ox = double(rx) - px[0], oy = double(ry) - py[0];
     for (int k = 0; k < N; ++k) {
-        const double f0 = v0.varyings[k] * w0, f1 = v1.varyings[k] * w1, f2 = v2.varyings[k] * w2;
-        const double a = ((f1 - f0) * dy2 - (f2 - f0) * dy1) * inv_area;
-        const double b = ((f2 - f0) * dx1 - (f1 - f0) * dx2) * inv_area;
-        const double c = f0 + a * ox + b * oy;
+        const Plane plane =
+            fit_plane(v0.varyings[k] * w0, v1.varyings[k] * w1, v2.varyings[k] * w2);
         const bool fitted = (fit >> k) & 1u;
-        out.varyings[k] = {fitted ? float(a) : 0.0f, fitted ? float(b) : 0.0f,
-                           fitted ? float(c) : 0.0f};
+        out.varyings[k] = {fitted ? plane.a : 0.0f, fitted ? plane.b : 0.0f,
+                           fitted ? plane.c : 0.0f};
     }
     return SetupOutcome::visible;
 }
