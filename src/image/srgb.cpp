@@ -52,17 +52,14 @@ constexpr Thresholds build_thresholds() {
     return thresholds;
 }
 
-constexpr std::uint32_t bucket_shift = srgb_bucket_shift;
-constexpr std::size_t bucket_count = srgb_bucket_count;
-
 constexpr SrgbEncodeTable build_encode_table() {
     SrgbEncodeTable t{};
     const Thresholds thresholds = build_thresholds();
     for (std::size_t k = 0; k < thresholds.size(); ++k) t.thresholds[k] = thresholds[k];
     t.thresholds[255] = std::numeric_limits<float>::infinity();
     std::size_t below = 0; // thresholds ≤ the bucket's first float; buckets ascend
-    for (std::size_t b = 0; b < bucket_count; ++b) {
-        const float first = std::bit_cast<float>(std::uint32_t(b) << bucket_shift);
+    for (std::size_t b = 0; b < srgb_bucket_count; ++b) {
+        const float first = std::bit_cast<float>(std::uint32_t(b) << srgb_bucket_shift);
         while (below < thresholds.size() && thresholds[below] <= first) ++below;
         t.bucket_code[b] = std::uint8_t(below);
     }
@@ -72,12 +69,12 @@ constexpr SrgbEncodeTable build_encode_table() {
 // The most thresholds inside one bucket above its first float: the steps an encode may take
 // past its bucket's code.
 constexpr int most_steps_in_a_bucket(const SrgbEncodeTable& t) {
-    std::array<int, bucket_count> steps{};
+    std::array<int, srgb_bucket_count> steps{};
     for (std::size_t k = 0; k < 255; ++k) {
         const std::uint32_t bits = std::bit_cast<std::uint32_t>(t.thresholds[k]);
-        const std::size_t b = bits >> bucket_shift;
-        if (b < bucket_count &&
-            t.thresholds[k] > std::bit_cast<float>(std::uint32_t(b) << bucket_shift))
+        const std::size_t b = bits >> srgb_bucket_shift;
+        if (b < srgb_bucket_count &&
+            t.thresholds[k] > std::bit_cast<float>(std::uint32_t(b) << srgb_bucket_shift))
             ++steps[b];
     }
     int most = 0;
