@@ -29,8 +29,12 @@ target_compile_features(brougham_core PUBLIC cxx_std_20)
 # instantiate the header-only raster loop with their own shaders. No -ffast-math, no -march=native.
 # -fno-math-errno and -fno-trapping-math change no result — sqrt is still the IEEE square root
 # and every operation still rounds the same — they only drop errno and floating-point traps
-# (which nothing here enables), so the 8-lane shader loops can vectorize a sqrt and a select.
-target_compile_options(brougham_core PUBLIC -ffp-contract=off -fno-math-errno -fno-trapping-math)
+# (which nothing here enables), so a lane loop can vectorize a sqrt. -Wno-psabi: the 8-lane
+# FloatLanes (raster/float_lanes.hpp) are AVX-sized vectors, which GCC notes would be passed
+# differently by a function compiled for the baseline; every function taking one is inline,
+# inlined into the span code compiled for AVX (raster/detail/span_targets.hpp), so none is.
+target_compile_options(brougham_core PUBLIC -ffp-contract=off -fno-math-errno -fno-trapping-math
+                                            -Wno-psabi)
 target_link_libraries(brougham_core
   PUBLIC glm::glm TBB::tbb
   PRIVATE $<BUILD_INTERFACE:brougham_warnings> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>

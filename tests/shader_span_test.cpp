@@ -8,6 +8,7 @@
 #include <cstring>
 #include <optional>
 #include <random>
+#include <type_traits>
 
 #include <gtest/gtest.h>
 
@@ -16,18 +17,22 @@
 namespace brougham {
 namespace {
 
-using Span = raster::FragmentSpan<SurfaceVaryings>;
-constexpr std::uint32_t all_lanes = (1u << Span::width) - 1;
-
 std::uint32_t bits_of(float f) {
     return std::bit_cast<std::uint32_t>(f);
 }
 
+template <int W>
+using Span = raster::FragmentSpan<SurfaceVaryings, W>;
+
+template <int W>
+constexpr std::uint32_t all_lanes = (1u << W) - 1;
+
 // Every lane of `span` through both forms; fails naming the lane and channel that differ.
-void expect_lanes_match(const LambertShader& shader, const Span& span) {
-    raster::SpanColors out;
+template <int W>
+void expect_lanes_match(const LambertShader& shader, const Span<W>& span) {
+    raster::SpanColors<W> out;
     shader.fragment_span(span, out);
-    for (int i = 0; i < Span::width; ++i) {
+    for (int i = 0; i < W; ++i) {
         if (!(span.lanes & (1u << i))) continue;
         const std::optional<glm::vec4> one = shader.fragment(span.fragment(i));
         ASSERT_EQ(bool(one), bool(out.kept & (1u << i))) << "lane " << i << " kept";
@@ -54,40 +59,49 @@ LambertShader lit_shader(std::mt19937& rng, bool with_ka) {
     return shader;
 }
 
-Span random_span(std::mt19937& rng) {
+template <int W>
+Span<W> random_span(std::mt19937& rng) {
     std::uniform_real_distribution<float> u(-2.0f, 2.0f), colour(0.0f, 1.0f);
-    Span span;
-    for (int i = 0; i < Span::width; ++i) {
-        for (int k = 0; k < Span::components; ++k) span.varyings[k][i] = u(rng);
-        for (int k = 8; k < 11; ++k) span.varyings[k][i] = colour(rng);
-        span.inv_w[i] = 1.0f;
-        span.x[i] = float(i) + 0.5f;
+    Span<W> span;
+    for (int i = 0; i < W; ++i) {
+        for (int k = 0; k < Span<W>::components; ++k) span.varyings[k].set(i, u(rng));
+        for (int k = 8; k < 11; ++k) span.varyings[k].set(i, colour(rng));
+        span.inv_w.set(i, 1.0f);
+        span.x.set(i, float(i) + 0.5f);
     }
     span.y = 0.5f;
     span.front_facing = rng() % 2;
-    span.lanes = std::uint32_t(rng()) & all_lanes;
+    span.lanes = std::uint32_t(rng()) & all_lanes<W>;
     return span;
 }
 
-TEST(ShaderSpan, LambertLanesEqualTheOneFragmentShaderOnRandomFragments) {
+// Both span widths (raster/shader.hpp): 4 lanes, and 8.
+template <class Width>
+class ShaderSpan : public testing::Test {};
+using SpanWidths = testing::Types<std::integral_constant<int, 4>, std::integral_constant<int, 8>>;
+TYPED_TEST_SUITE(ShaderSpan, SpanWidths);
+
+TYPED_TEST(ShaderSpan, LambertLanesEqualTheOneFragmentShaderOnRandomFragments) {
+    constexpr int W = TypeParam::value;
     std::mt19937 rng(7);
     for (int trial = 0; trial < 2000; ++trial) {
         const LambertShader shader = lit_shader(rng, trial % 2 == 0);
-        expect_lanes_match(shader, random_span(rng));
-        if (HasFatalFailure()) FAIL() << "trial " << trial;
+        expect_lanes_match(shader, random_span<W>(rng));
+        if (this->HasFatalFailure()) FAIL() << "trial " << trial;
     }
 }
 
-TEST(ShaderSpan, LambertLanesEqualTheOneFragmentShaderAtCornerCases) {
+TYPED_TEST(ShaderSpan, LambertLanesEqualTheOneFragmentShaderAtCornerCases) {
+    constexpr int W = TypeParam::value;
     std::mt19937 rng(11);
     LambertShader shader = lit_shader(rng, false);
-    Span span = random_span(rng);
-    span.lanes = all_lanes;
+    Span<W> span = random_span<W>(rng);
+    span.lanes = all_lanes<W>;
     // Lane 0: a zero normal. Lane 1: exactly at the second point light. Lane 2: a normal facing
     // away from every light. Lane 3: a tiny normal (its squared length underflows to zero).
-    for (int k = 3; k < 6; ++k) span.varyings[k][0] = 0.0f;
-    span.varyings[0][1] = 0.5f, span.varyings[1][1] = 0.25f, span.varyings[2][1] = -1.0f;
-    span.varyings[3][3] = 1e-30f, span.varyings[4][3] = 0.0f, span.varyings[5][3] = 0.0f;
+    for (int k = 3; k < 6; ++k) span.varyings[k].set(0, 0.0f);
+    span.varyings[0].set(1, 0.5f), span.varyings[1].set(1, 0.25f), span.varyings[2].set(1, -1.0f);
+    span.varyings[3].set(3, 1e-30f), span.varyings[4].set(3, 0.0f), span.varyings[5].set(3, 0.0f);
     for (const bool front : {true, false}) {
         span.front_facing = front;
         expect_lanes_match(shader, span);
@@ -96,14 +110,15 @@ TEST(ShaderSpan, LambertLanesEqualTheOneFragmentShaderAtCornerCases) {
     }
 }
 
-TEST(ShaderSpan, LambertWithMapsTakesTheOneFragmentPath) {
+TYPED_TEST(ShaderSpan, LambertWithMapsTakesTheOneFragmentPath) {
+    constexpr int W = TypeParam::value;
     // A cut-out material (d < 0.5) discards every lane in both forms.
     std::mt19937 rng(3);
     LambertShader shader = lit_shader(rng, false);
     shader.maps.dissolve = 0.25f;
-    Span span = random_span(rng);
-    span.lanes = all_lanes;
-    raster::SpanColors out;
+    Span<W> span = random_span<W>(rng);
+    span.lanes = all_lanes<W>;
+    raster::SpanColors<W> out;
     shader.fragment_span(span, out);
     EXPECT_EQ(out.kept, 0u);
     expect_lanes_match(shader, span);

@@ -6,6 +6,8 @@
 
 #include <hwy/targets.h>
 
+#include "brougham/raster/detail/span_targets.hpp"
+
 namespace brougham::raster {
 namespace {
 
@@ -83,5 +85,21 @@ void use_simd_target(std::string_view name) {
         "'" + std::string(name) +
         "' is not a SIMD target this build runs on this CPU (it has: " + available + ", or best)");
 }
+
+namespace detail {
+
+SpanTier span_tier_in_use() {
+    const std::vector<std::int64_t> targets = runnable_targets();
+    if (targets.empty()) return SpanTier::baseline;
+#if HWY_ARCH_X86
+    // Highway numbers better targets with lower bits: AVX3 and everything above it have
+    // AVX-512 F, VL, BW and DQ; AVX2 has AVX2 (with FMA, which no tier's code uses).
+    if (targets.front() <= HWY_AVX3) return SpanTier::avx512;
+    if (targets.front() == HWY_AVX2) return SpanTier::avx2;
+#endif
+    return SpanTier::baseline;
+}
+
+} // namespace detail
 
 } // namespace brougham::raster

@@ -5,11 +5,11 @@
 //   shade once at the pixel centre → write colour, depth and object id of the samples that
 //   passed (nothing when the shader discards).
 // Both rasterizers call this with the same coverage mask, so they write the same bits.
-// shade_span_1x is the same stage for span_lanes adjacent pixels of one row at 1×, in three
+// shade_span_1x is the same stage for a span of adjacent pixels of one row at 1×, in three
 // steps (depth test, shading, writes): depth, the depth test and the varyings are evaluated
-// lane by lane with the very expressions of shade_pixel (so each lane gets the same bits), in
-// fixed-width loops the compiler vectorizes; a shader with a span form (SpanShader) then
-// shades the span in one call, any other shader lane by lane.
+// lane by lane with the very expressions of shade_pixel (so each lane gets the same bits), as
+// FloatLanes (raster/float_lanes.hpp); a shader with a span form (SpanShader) then shades the
+// span in one call, any other shader lane by lane.
 
 #include <algorithm>
 #include <bit>
@@ -127,18 +127,35 @@ void shade_pixel(const S& shader, const SetupTriangle<N>& tri, int x, int y, std
     write_samples(x, y, passed, depth, *color, settings.object_id, target);
 }
 
-// The three steps of shade_pixel at 1× for the span of pixels (x0 + i, y), i in
-// [0, span_lanes), whose bit i is set in a lane mask. Precondition: every lane's pixel lies in
-// the storage the target views (lanes that are not covered are read, never written).
+// The three steps of shade_pixel at 1× for the span of W pixels (x0 + i, y), i in [0, W), whose
+// bit i is set in a lane mask (W is the span width, raster/shader.hpp). Precondition: every
+// lane's pixel lies in the storage the target views (lanes that are not covered are read,
+// never written).
+
+// The triangle's depth at the pixel centres of a span (the 1× sample and shading point),
+// clamped to the depth range: lane i is depth_at(tri, x[i], y), with std::max and std::min's
+// selects.
+template <int N, int W>
+FloatLanes<W> depth_lanes_at(const SetupTriangle<N>& tri, const FloatLanes<W>& x, float y) {
+    const FloatLanes<W> depth = tri.depth.at_offset(x - tri.reference_x(), y - tri.reference_y());
+    const FloatLanes<W> at_least_0 = select(depth < 0.0f, 0.0f, depth); // std::max(depth, 0)
+    return select(1.0f < at_least_0, 1.0f, at_least_0);                 // std::min(…, 1)
+}
+
+// The pixel centres x0 + i + 0.5 of a span.
+template <int W>
+FloatLanes<W> span_centres(int x0) {
+    FloatLanes<W> x;
+    for (int i = 0; i < W; ++i) x.set(i, float(x0 + i) + 0.5f);
+    return x;
+}
 
 // Step 1: counts the covered lanes' fragments and overdraw and tests their depth at the pixel
-// centres (the 1× sample and shading point); returns the covered lanes nearer than the
-// target's depth, and every lane's depth in `depth`.
-template <int N>
+// centres; returns the covered lanes nearer than the target's depth, and every lane's depth.
+template <int W, int N>
 std::uint32_t test_span_depth_1x(const SetupTriangle<N>& tri, int x0, int y, std::uint32_t covered,
                                  const RenderTarget& target, std::uint64_t& fragments,
-                                 float (&depth)[span_lanes]) {
-    constexpr int W = span_lanes;
+                                 FloatLanes<W>& depth) {
     const std::size_t first = target.pixel(x0, y);
     std::uint32_t count = 0; // a lane loop, not std::popcount: no POPCNT in the x86-64 baseline
     for (int i = 0; i < W; ++i) {
@@ -147,35 +164,23 @@ std::uint32_t test_span_depth_1x(const SetupTriangle<N>& tri, int x0, int y, std
         count += lane;
     }
     fragments += count;
-    const float cy = float(y) + 0.5f;
-    float cx[W];
-    for (int i = 0; i < W; ++i) cx[i] = float(x0 + i) + 0.5f;
-    for (int i = 0; i < W; ++i) depth[i] = depth_at(tri, cx[i], cy);
-    bool nearer[W];
-    for (int i = 0; i < W; ++i) nearer[i] = depth[i] < target.depths[first + std::size_t(i)];
-    std::uint32_t passed = 0;
-    for (int i = 0; i < W; ++i) passed |= std::uint32_t(nearer[i]) << i;
-    return passed & covered;
+    depth = depth_lanes_at(tri, span_centres<W>(x0), float(y) + 0.5f);
+    return (depth < FloatLanes<W>::load(target.depths + first)).bits() & covered;
 }
 
 // Step 2: the shader's colours for the lanes `lanes` (not 0); out.kept says which it kept.
 // The varyings of all lanes are evaluated as interpolate_fragment evaluates them for one.
-template <Shader S, int N>
+template <int W, Shader S, int N>
 void shade_span_lanes_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
-                         std::uint32_t lanes, SpanColors& out) {
-    constexpr int W = span_lanes;
+                         std::uint32_t lanes, SpanColors<W>& out) {
     using V = typename S::Varyings;
-    FragmentSpan<V> span;
-    const float cy = float(y) + 0.5f;
-    const float dy = cy - tri.reference_y();
-    float dx[W];
-    for (int i = 0; i < W; ++i) span.x[i] = float(x0 + i) + 0.5f;
-    for (int i = 0; i < W; ++i) dx[i] = span.x[i] - tri.reference_x();
-    for (int i = 0; i < W; ++i) span.inv_w[i] = tri.inv_w.at_offset(dx[i], dy);
-    for (int k = 0; k < N; ++k)
-        for (int i = 0; i < W; ++i)
-            span.varyings[k][i] = tri.varyings[k].at_offset(dx[i], dy) / span.inv_w[i];
-    span.y = cy;
+    FragmentSpan<V, W> span;
+    span.x = span_centres<W>(x0);
+    span.y = float(y) + 0.5f;
+    const FloatLanes<W> dx = span.x - tri.reference_x();
+    const float dy = span.y - tri.reference_y();
+    span.inv_w = tri.inv_w.at_offset(dx, dy);
+    for (int k = 0; k < N; ++k) span.varyings[k] = tri.varyings[k].at_offset(dx, dy) / span.inv_w;
     span.front_facing = tri.front_facing;
     span.lanes = lanes;
     span.varying_planes = tri.varyings.data();
@@ -190,13 +195,12 @@ void shade_span_lanes_1x(const S& shader, const SetupTriangle<N>& tri, int x0, i
 
 // Step 3: writes the kept lanes' colours and the object id, and their depths when `depth` is
 // given (the deferred shading of raster/detail/tile_raster.hpp writes depth in its first pass).
-inline void write_span_1x(int x0, int y, const SpanColors& out, const float* depth,
-                          std::uint32_t object_id, const RenderTarget& target) {
-    constexpr int W = span_lanes;
+template <int W>
+void write_span_1x(int x0, int y, const SpanColors<W>& out, const FloatLanes<W>* depth,
+                   std::uint32_t object_id, const RenderTarget& target) {
     const std::size_t first = target.pixel(x0, y);
     if (out.kept == (1u << W) - 1) { // the whole span: straight stores
-        if (depth)
-            for (int i = 0; i < W; ++i) target.depths[first + std::size_t(i)] = depth[i];
+        if (depth) depth->store(target.depths + first);
         for (int i = 0; i < W; ++i) target.object_ids[first + std::size_t(i)] = object_id;
         for (int i = 0; i < W; ++i)
             target.colors[first + std::size_t(i)] = {out.r[i], out.g[i], out.b[i], out.a[i]};
@@ -205,23 +209,24 @@ inline void write_span_1x(int x0, int y, const SpanColors& out, const float* dep
     for (std::uint32_t lanes = out.kept; lanes != 0; lanes &= lanes - 1) {
         const int i = std::countr_zero(lanes);
         const std::size_t pixel = first + std::size_t(i);
-        if (depth) target.depths[pixel] = depth[i];
+        if (depth) target.depths[pixel] = (*depth)[i];
         target.colors[pixel] = {out.r[i], out.g[i], out.b[i], out.a[i]};
         target.object_ids[pixel] = object_id;
     }
 }
 
 // shade_pixel at 1× for a span: the three steps in order.
-template <Shader S, int N>
+template <int W, Shader S, int N>
 void shade_span_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
                    std::uint32_t covered, const DrawSettings& settings, const RenderTarget& target,
                    std::uint64_t& fragments) {
-    float depth[span_lanes];
-    const std::uint32_t passed = test_span_depth_1x(tri, x0, y, covered, target, fragments, depth);
+    FloatLanes<W> depth;
+    const std::uint32_t passed =
+        test_span_depth_1x<W>(tri, x0, y, covered, target, fragments, depth);
     if (!passed) return;
-    SpanColors out;
-    shade_span_lanes_1x(shader, tri, x0, y, passed, out);
-    write_span_1x(x0, y, out, depth, settings.object_id, target);
+    SpanColors<W> out;
+    shade_span_lanes_1x<W>(shader, tri, x0, y, passed, out);
+    write_span_1x(x0, y, out, &depth, settings.object_id, target);
 }
 
 } // namespace brougham::raster

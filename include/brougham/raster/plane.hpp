@@ -8,6 +8,8 @@
 // with exactly this expression and operation order — never by incremental stepping and never
 // with FMA (-ffp-contract=off) — so two rasterizers, or two SIMD lanes, get the same bits.
 
+#include "brougham/raster/float_lanes.hpp"
+
 namespace brougham::raster {
 
 struct Plane {
@@ -16,6 +18,11 @@ struct Plane {
     // f at (x, y), given dx = x − rx and dy = y − ry. The planes of one set-up triangle share
     // their reference point, so the pixel stage forms the offsets once per sample for all.
     float at_offset(float dx, float dy) const { return (a * dx + b * dy) + c; }
+    // The same at W points of one row: lane i is at_offset(dx[i], dy), bit for bit.
+    template <int W>
+    FloatLanes<W> at_offset(const FloatLanes<W>& dx, float dy) const {
+        return (a * dx + b * dy) + c;
+    }
 };
 
 } // namespace brougham::raster

@@ -24,6 +24,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "brougham/raster/float_lanes.hpp"
 #include "brougham/raster/plane.hpp"
 
 namespace brougham::raster {
@@ -103,21 +104,20 @@ struct FragmentFactory {
 
 } // namespace detail
 
-// Lanes per span. 4 = one SSE register (the x86-64 baseline this builds for): wider spans
-// waste more lanes on the small triangles of real meshes and buy nothing on SSE.
-inline constexpr int span_lanes = 4;
-
-// span_lanes adjacent fragments of one triangle on one pixel row (1×), for shaders that also come
-// in a span form (see SpanShader). Component k of lane i is varyings[k][i]; only the lanes
-// whose bit is set in `lanes` are shaded.
-template <class V>
+// W adjacent fragments of one triangle on one pixel row (1×), for shaders that also come in a
+// span form (see SpanShader). Component k of lane i is varyings[k][i]; only the lanes whose
+// bit is set in `lanes` are shaded. W is one SIMD register of the instruction set the tiled
+// rasterizer's span code runs at (raster/detail/span_targets.hpp): 4 lanes (SSE) on the
+// x86-64 baseline, 8 (AVX) with AVX2 or AVX-512. Wider spans would waste more lanes on the
+// small triangles of real meshes: 8 is a coverage block's row.
+template <class V, int W>
 struct FragmentSpan {
-    static constexpr int width = span_lanes;
+    static constexpr int width = W;
     static constexpr int components = varying_count<V>;
 
-    float varyings[components > 0 ? components : 1][width];
-    float inv_w[width];
-    float x[width]; // shading points (x[i], y)
+    FloatLanes<W> varyings[components > 0 ? components : 1];
+    FloatLanes<W> inv_w;
+    FloatLanes<W> x; // shading points (x[i], y)
     float y = 0;
     bool front_facing = true;
     std::uint32_t lanes = 0;
@@ -139,8 +139,9 @@ struct FragmentSpan {
 
 // What a span shader writes: per lane an RGBA colour, and which lanes it kept (a lane it
 // discards, or one not in FragmentSpan::lanes, has its bit clear).
+template <int W>
 struct SpanColors {
-    float r[span_lanes], g[span_lanes], b[span_lanes], a[span_lanes];
+    FloatLanes<W> r, g, b, a;
     std::uint32_t kept = 0;
 };
 
@@ -203,27 +204,36 @@ bool may_discard(const S& shader) {
 // The span's lanes one at a time through `fragment` (a discarded lane's bit stays clear): the
 // pixel stage's path for a shader without a span form, and a span form's fallback for the
 // cases it does not cover.
-template <Shader S>
-void shade_lanes_one_by_one(const S& shader, const FragmentSpan<typename S::Varyings>& span,
-                            SpanColors& out) {
+template <Shader S, int W>
+void shade_lanes_one_by_one(const S& shader, const FragmentSpan<typename S::Varyings, W>& span,
+                            SpanColors<W>& out) {
     out.kept = 0;
     for (std::uint32_t lanes = span.lanes; lanes != 0; lanes &= lanes - 1) {
         const int i = std::countr_zero(lanes);
         const std::optional<glm::vec4> color = shader.fragment(span.fragment(i));
         if (!color) continue;
-        out.r[i] = color->r, out.g[i] = color->g, out.b[i] = color->b, out.a[i] = color->a;
+        out.r.set(i, color->r), out.g.set(i, color->g), out.b.set(i, color->b);
+        out.a.set(i, color->a);
         out.kept |= 1u << i;
     }
 }
 
-// A shader that also shades a span of fragments at once. The contract: lane i of
-// fragment_span(span, out) gives exactly the bits fragment(span.fragment(i)) gives — the
-// reference rasterizer calls `fragment`, the tiled one `fragment_span`, and the bit-identity
-// tests hold them to it. Written as fixed-width loops over lanes that the compiler vectorizes.
+// A shader that also shades a span of fragments at once, at both span widths (4 and 8):
+//
+//   template <int W>
+//   void fragment_span(const raster::FragmentSpan<Varyings, W>&, raster::SpanColors<W>&) const;
+//
+// The contract: lane i of fragment_span(span, out) gives exactly the bits
+// fragment(span.fragment(i)) gives — the reference rasterizer calls `fragment`, the tiled one
+// `fragment_span`, and the bit-identity tests hold them to it. Written with FloatLanes
+// (raster/float_lanes.hpp), the one-fragment code's expressions in its order, one lane per
+// fragment.
 template <class S>
 concept SpanShader = Shader<S> &&
-    requires(const S& s, const FragmentSpan<typename S::Varyings>& span, SpanColors& out) {
-    { s.fragment_span(span, out) } -> std::same_as<void>;
+    requires(const S& s, const FragmentSpan<typename S::Varyings, 4>& span4, SpanColors<4>& out4,
+             const FragmentSpan<typename S::Varyings, 8>& span8, SpanColors<8>& out8) {
+    { s.fragment_span(span4, out4) } -> std::same_as<void>;
+    { s.fragment_span(span8, out8) } -> std::same_as<void>;
 };
 
 } // namespace brougham::raster

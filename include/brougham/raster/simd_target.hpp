@@ -1,11 +1,13 @@
 #pragma once
 // The SIMD instruction set brougham's dispatched kernels run at (raster/detail/
 // tile_kernels.hpp, and the resolve's sRGB encode, src/image/srgb_encode_kernel.cpp: Highway's
-// choice is process-wide). Each kernel is compiled once per target by Google Highway, in one
-// binary built for the x86-64 baseline, and the best target the CPU has is chosen at run time.
-// Every target gives the same bits: the kernels use only lane operations that IEEE 754 defines
-// exactly (no FMA, no approximate reciprocal, no width-dependent reduction), in the scalar
-// code's order, so the choice changes speed, never an image.
+// choice is process-wide), and with it the tier of the tile loops that shade spans
+// (raster/detail/span_targets.hpp, fixed per draw when the draw is recorded). Each kernel is
+// compiled once per target by Google Highway, in one binary built for the x86-64 baseline, and the
+// best target the CPU has is chosen at run time. Every target gives the same bits: the kernels use
+// only lane operations that IEEE 754 defines exactly (no FMA, no approximate reciprocal, no
+// width-dependent reduction), in the scalar code's order, so the choice changes speed, never an
+// image.
 //
 // Target names: "scalar" (Highway's EMU128: plain C++ over four lanes), "ssse3", "sse4",
 // "avx2", "avx512" (AVX-512 F, BW, DQ and VL), "avx512-dl" (with VNNI and friends); other

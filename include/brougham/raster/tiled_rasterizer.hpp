@@ -50,6 +50,7 @@
 #include "brougham/core/float_environment.hpp"
 #include "brougham/core/stopwatch.hpp"
 #include "brougham/raster/detail/frame_arena.hpp"
+#include "brougham/raster/detail/span_targets.hpp"
 #include "brougham/raster/detail/tile_grid.hpp"
 #include "brougham/raster/detail/tile_raster.hpp"
 #include "brougham/raster/detail/tile_samples.hpp"
@@ -62,20 +63,20 @@
 
 namespace brougham::raster {
 
-// A draw as the frame records it: the shader and settings, and its tile loop.
+// A draw as the frame records it: the shader and settings, and its tile loops, those that
+// shade compiled for the instruction-set tier in use when it is recorded
+// (raster/detail/span_targets.hpp).
 template <Shader S, int N>
 class DrawRecord final : public RecordedDraw {
 public:
     DrawRecord(const S& shader, const DrawSettings& settings)
         : RecordedDraw(may_discard(shader))
         , shader_(shader)
-        , settings_(settings) {}
+        , settings_(settings)
+        , loops_(detail::tile_loops_for<S, N>(detail::span_tier_in_use())) {}
 
     void rasterize(const RangeRecord& range, int tile, TileTask& task) const override {
-        const SetupTriangle<N>* triangles = range.triangles<SetupTriangle<N>>();
-        for (const std::uint32_t* t = range.bins.begin(tile); t != range.bins.end(tile); ++t)
-            detail::rasterize_in_tile(shader_, triangles[*t], task.rect, settings_, task.target,
-                                      task.fragments);
+        loops_.rasterize(shader_, settings_, binned(range, tile), task);
     }
     void depth_pass(const RangeRecord& range, int tile, TileTask& task) const override {
         const SetupTriangle<N>* triangles = range.triangles<SetupTriangle<N>>();
@@ -96,15 +97,17 @@ public:
         return pixels;
     }
     void shade_pass(const RangeRecord& range, int tile, TileTask& task) const override {
-        const SetupTriangle<N>* triangles = range.triangles<SetupTriangle<N>>();
-        for (const std::uint32_t* t = range.bins.begin(tile); t != range.bins.end(tile); ++t)
-            detail::shade_won_in_tile_1x(shader_, triangles[*t], task.next_id++, task.rect,
-                                         settings_, task.target, task.winners);
+        loops_.shade_won(shader_, settings_, binned(range, tile), task);
     }
 
 private:
+    static detail::BinnedTriangles<N> binned(const RangeRecord& range, int tile) {
+        return {range.triangles<SetupTriangle<N>>(), range.bins.begin(tile), range.bins.end(tile)};
+    }
+
     S shader_;
     DrawSettings settings_;
+    detail::TileLoops<S, N> loops_;
 };
 
 class TiledRasterizer {

@@ -19,11 +19,12 @@
 // given to add) and calls the instantiation once; inside it S is a template parameter of the raster
 // loop as for any built-in shader, so nothing is erased per fragment or per triangle.
 //
-// The width it runs at: a registered shader's fragment code, like the built-in shaders', is
-// compiled for the x86-64 baseline in the program's translation unit, 4 SSE2 lanes a span
-// (span_lanes, raster/shader.hpp). The kernels around it — the depth pass and depth test, the
-// won-pixel scan (raster/detail/tile_kernels.hpp) — are dispatched to the widest SIMD target
-// the CPU has (raster/simd_target.hpp) for every shader alike.
+// The width it runs at: a registered shader reaches the same dispatch as the built-in ones.
+// Its `fragment` (and `fragment_span`, if it has one) is inlined into the tiled rasterizer's tile
+// loops, which are compiled once per instruction-set tier and chosen at run time with the SIMD
+// target in use (raster/detail/span_targets.hpp): spans of 4 lanes on the x86-64 baseline, 8 with
+// AVX2 or AVX-512. A function it calls out of line (a library, its own .cpp) runs as that was
+// compiled: for the baseline, in a build without -march.
 
 #include <concepts>
 #include <functional>

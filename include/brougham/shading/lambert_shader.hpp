@@ -57,10 +57,12 @@ struct LambertShader {
     }
 
     // The same shader on a span of fragments (raster::SpanShader): `fragment`'s operations, in its
-    // order, one lane per float — so each lane has fragment's bits. Materials with maps or a
-    // cut-out, and shadowed lights, take `fragment` lane by lane.
-    void fragment_span(const raster::FragmentSpan<Varyings>& s, raster::SpanColors& out) const {
-        constexpr int W = raster::FragmentSpan<Varyings>::width;
+    // order, on lanes (raster/float_lanes.hpp) — so each lane has fragment's bits. Materials with
+    // maps or a cut-out, and shadowed lights, take `fragment` lane by lane.
+    template <int W>
+    void fragment_span(const raster::FragmentSpan<Varyings, W>& s,
+                       raster::SpanColors<W>& out) const {
+        using Lanes = raster::FloatLanes<W>;
         if (maps.alpha_tested() || lights.any_shadowed()) {
             raster::shade_lanes_one_by_one(*this, s, out);
             return;
@@ -70,61 +72,45 @@ struct LambertShader {
         constexpr int P = surface_world_position_component, Nrm = surface_normal_component,
                       C = surface_color_component;
         // facing_normal: normal / length(normal), zero stays zero, flipped for a back face.
-        float nx[W], ny[W], nz[W];
-        for (int i = 0; i < W; ++i) {
-            const float x = v[Nrm][i], y = v[Nrm + 1][i], z = v[Nrm + 2][i];
-            const float length = std::sqrt((x * x + y * y) + z * z);
-            // Divided in every lane (0/0 is a quiet NaN, discarded) so the loop has no branch.
-            const float ux = x / length, uy = y / length, uz = z / length;
-            const bool nonzero = length > 0;
-            nx[i] = nonzero ? ux : 0.0f;
-            ny[i] = nonzero ? uy : 0.0f;
-            nz[i] = nonzero ? uz : 0.0f;
-        }
-        if (!s.front_facing)
-            for (int i = 0; i < W; ++i) nx[i] = -nx[i], ny[i] = -ny[i], nz[i] = -nz[i];
+        // Divided in every lane (0/0 is a quiet NaN, replaced) so there is no branch.
+        const Lanes length =
+            sqrt((v[Nrm] * v[Nrm] + v[Nrm + 1] * v[Nrm + 1]) + v[Nrm + 2] * v[Nrm + 2]);
+        const raster::LaneMask<W> nonzero = length > 0.0f;
+        Lanes nx = select(nonzero, v[Nrm] / length, 0.0f);
+        Lanes ny = select(nonzero, v[Nrm + 1] / length, 0.0f);
+        Lanes nz = select(nonzero, v[Nrm + 2] / length, 0.0f);
+        if (!s.front_facing) nx = -nx, ny = -ny, nz = -nz;
 
+        // Light reaching the surface, ambient included when the albedo reflects it (no Ka).
         const glm::vec3 start = maps.ambient_reflectance ? glm::vec3(0) : lights.ambient;
-        float lr[W], lg[W], lb[W];
-        for (int i = 0; i < W; ++i) lr[i] = start.r, lg[i] = start.g, lb[i] = start.b;
-        for (const DirectionalLightUniform& l : lights.directional)
-            for (int i = 0; i < W; ++i) {
-                const float d =
-                    (nx[i] * l.to_light.x + ny[i] * l.to_light.y) + nz[i] * l.to_light.z;
-                const float m = 0.0f < d ? d : 0.0f; // std::max(0.0f, d)
-                lr[i] += m * l.radiance.r, lg[i] += m * l.radiance.g, lb[i] += m * l.radiance.b;
-            }
-        for (const PointLightUniform& l : lights.point)
-            for (int i = 0; i < W; ++i) {
-                const float ox = l.position.x - v[P][i], oy = l.position.y - v[P + 1][i],
-                            oz = l.position.z - v[P + 2][i];
-                const float d2 = (ox * ox + oy * oy) + oz * oz;
-                const float distance = std::sqrt(d2);
-                const float d =
-                    (nx[i] * (ox / distance) + ny[i] * (oy / distance)) + nz[i] * (oz / distance);
-                const float m = 0.0f < d ? d : 0.0f;
-                const float r = lr[i] + m * (l.intensity.r / d2),
-                            g = lg[i] + m * (l.intensity.g / d2),
-                            b = lb[i] + m * (l.intensity.b / d2);
-                const bool lit = d2 > 0.0f; // a point at the light receives nothing
-                lr[i] = lit ? r : lr[i];
-                lg[i] = lit ? g : lg[i];
-                lb[i] = lit ? b : lb[i];
-            }
-        // albedo = Kd · vertex colour (· a white texel, which changes no bit).
-        for (int i = 0; i < W; ++i) {
-            out.r[i] = (albedo.r * v[C][i]) * lr[i];
-            out.g[i] = (albedo.g * v[C + 1][i]) * lg[i];
-            out.b[i] = (albedo.b * v[C + 2][i]) * lb[i];
-            out.a[i] = 1.0f;
+        Lanes lr = start.r, lg = start.g, lb = start.b;
+        for (const DirectionalLightUniform& l : lights.directional) {
+            const Lanes d = (nx * l.to_light.x + ny * l.to_light.y) + nz * l.to_light.z;
+            const Lanes m = select(0.0f < d, d, 0.0f); // std::max(0.0f, d)
+            lr += m * l.radiance.r, lg += m * l.radiance.g, lb += m * l.radiance.b;
         }
+        for (const PointLightUniform& l : lights.point) {
+            const Lanes ox = l.position.x - v[P], oy = l.position.y - v[P + 1],
+                        oz = l.position.z - v[P + 2];
+            const Lanes d2 = (ox * ox + oy * oy) + oz * oz;
+            const Lanes distance = sqrt(d2);
+            const Lanes d = (nx * (ox / distance) + ny * (oy / distance)) + nz * (oz / distance);
+            const Lanes m = select(0.0f < d, d, 0.0f);
+            const raster::LaneMask<W> lit = d2 > 0.0f; // a point at the light receives nothing
+            lr = select(lit, lr + m * (l.intensity.r / d2), lr);
+            lg = select(lit, lg + m * (l.intensity.g / d2), lg);
+            lb = select(lit, lb + m * (l.intensity.b / d2), lb);
+        }
+        // albedo = Kd · vertex colour (· a white texel, which changes no bit).
+        out.r = (albedo.r * v[C]) * lr;
+        out.g = (albedo.g * v[C + 1]) * lg;
+        out.b = (albedo.b * v[C + 2]) * lb;
+        out.a = 1.0f;
         if (maps.ambient_reflectance) {
             const glm::vec3 ka = *maps.ambient_reflectance, ambient = lights.ambient;
-            for (int i = 0; i < W; ++i) {
-                out.r[i] += (ka.r * v[C][i]) * ambient.r;
-                out.g[i] += (ka.g * v[C + 1][i]) * ambient.g;
-                out.b[i] += (ka.b * v[C + 2][i]) * ambient.b;
-            }
+            out.r += (ka.r * v[C]) * ambient.r;
+            out.g += (ka.g * v[C + 1]) * ambient.g;
+            out.b += (ka.b * v[C + 2]) * ambient.b;
         }
         out.kept = s.lanes;
     }

@@ -61,13 +61,13 @@ inline std::uint64_t full_block_mask(int columns, int rows) {
 // 8-pixel grid (tiles are 64 wide), so a block row never leaves the tile; they are
 // classified from the edge functions' extremes over their pixel centres, and a partial
 // block gets its 64-bit coverage mask from 8-lane integer rows
-// (raster/detail/block_coverage.hpp). Calls span(x0, y, mask) for each span of span_lanes
-// pixels of a block row that the triangle covers (bit i of mask for pixel (x0 + i, y), never
-// 0). The target is the tile's own storage, whose rows are the tile's whole width, so a span
-// cut by the frame's right edge still lies in it (its lanes past the edge are never covered).
-// Pixel order only matters within one triangle's fragments, which never overlap, so block and
-// lane order do not change bits.
-template <int N, class Span>
+// (raster/detail/block_coverage.hpp). Calls span(x0, y, mask) for each span of W pixels
+// (4 or 8: raster/shader.hpp) of a block row that the triangle covers (bit i of mask for pixel (x0
+// + i, y), never 0). The target is the tile's own storage, whose rows are the tile's whole width,
+// so a span cut by the frame's right edge still lies in it (its lanes past the edge are never
+// covered). Pixel order only matters within one triangle's fragments, which never overlap, so block
+// and lane order do not change bits.
+template <int W, int N, class Span>
 void for_each_covered_span_1x(const SetupTriangle<N>& tri, const TileRect& tile, int frame_width,
                               Span&& span) {
     constexpr int block = coverage_block;
@@ -89,9 +89,9 @@ void for_each_covered_span_1x(const SetupTriangle<N>& tri, const TileRect& tile,
             const std::uint64_t mask = coverage == BlockCoverage::full
                                            ? full_block_mask(width, rows) << first_column
                                            : edges.coverage_1x(bx, by, first_column, width, rows);
-            constexpr std::uint32_t span_mask = (1u << span_lanes) - 1;
+            constexpr std::uint32_t span_mask = (1u << W) - 1;
             for (int row = 0; row < rows; ++row)
-                for (int first = 0; first < block; first += span_lanes) {
+                for (int first = 0; first < block; first += W) {
                     const std::uint32_t bits = std::uint32_t(mask >> (8 * row + first)) & span_mask;
                     if (bits != 0) span(bx + first, by + row, bits);
                 }
@@ -118,32 +118,31 @@ DepthPassTriangle depth_pass_triangle(const SetupTriangle<N>& tri) {
 // less through the span loop, which tests and shades span by span. The same bits either way.
 inline constexpr int depth_kernel_min_pixels = 64;
 
-template <Shader S, int N>
+template <int W, Shader S, int N>
 void rasterize_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, const TileRect& tile,
                           const DrawSettings& settings, const RenderTarget& target,
                           std::uint64_t& fragments) {
     const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
     const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
     if ((x_hi - x_lo + 1) * (y_hi - y_lo + 1) < depth_kernel_min_pixels || may_discard(shader)) {
-        for_each_covered_span_1x(
+        for_each_covered_span_1x<W>(
             tri, tile, target.width, [&](int x0, int y, std::uint32_t covered) {
-                shade_span_1x(shader, tri, x0, y, covered, settings, target, fragments);
+                shade_span_1x<W>(shader, tri, x0, y, covered, settings, target, fragments);
             });
         return;
     }
     std::uint64_t passed[tile_size]; // per tile row, bit x − tile.x0
     depth_test_1x(depth_pass_triangle(tri), tile, target, passed, fragments);
-    const int first_x = tile.x0 + ((x_lo - tile.x0) / span_lanes) * span_lanes;
+    const int first_x = tile.x0 + ((x_lo - tile.x0) / W) * W;
     for (int y = y_lo; y <= y_hi; ++y) {
         const std::uint64_t row = passed[y - tile.y0];
         if (row == 0) continue;
-        for (int x0 = first_x; x0 <= x_hi; x0 += span_lanes) {
-            const std::uint32_t lanes =
-                std::uint32_t(row >> (x0 - tile.x0)) & ((1u << span_lanes) - 1u);
+        for (int x0 = first_x; x0 <= x_hi; x0 += W) {
+            const std::uint32_t lanes = std::uint32_t(row >> (x0 - tile.x0)) & ((1u << W) - 1u);
             if (lanes == 0) continue;
-            SpanColors out;
-            shade_span_lanes_1x(shader, tri, x0, y, lanes, out);
-            write_span_1x(x0, y, out, nullptr, settings.object_id, target);
+            SpanColors<W> out;
+            shade_span_lanes_1x<W>(shader, tri, x0, y, lanes, out);
+            write_span_1x<W>(x0, y, out, nullptr, settings.object_id, target);
         }
     }
 }
@@ -165,32 +164,32 @@ void depth_in_tile_1x(const SetupTriangle<N>& tri, std::uint32_t id, const TileR
     depth_pass_1x(depth_pass_triangle(tri), id, tile, target, winners, fragments);
 }
 
-template <Shader S, int N>
+template <int W, Shader S, int N>
 void shade_won_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, std::uint32_t id,
                           const TileRect& tile, const DrawSettings& settings,
                           const RenderTarget& target, const std::uint32_t* winners) {
     const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
     const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
     // Spans on the tile's span grid, as the first pass made them.
-    const int first_x = tile.x0 + ((x_lo - tile.x0) / span_lanes) * span_lanes;
+    const int first_x = tile.x0 + ((x_lo - tile.x0) / W) * W;
     // Whole spans: the last may reach past x_hi, never past the tile's storage row.
-    const int count = (x_hi - first_x + span_lanes) / span_lanes * span_lanes;
+    const int count = (x_hi - first_x + W) / W * W;
     for (int y = y_lo; y <= y_hi; ++y) {
         const std::uint64_t row = won_in_row(winners + target.pixel(first_x, y), id, count);
         if (row == 0) continue;
-        for (int x0 = first_x; x0 <= x_hi; x0 += span_lanes) {
-            const std::uint32_t won =
-                std::uint32_t(row >> (x0 - first_x)) & ((1u << span_lanes) - 1u);
+        for (int x0 = first_x; x0 <= x_hi; x0 += W) {
+            const std::uint32_t won = std::uint32_t(row >> (x0 - first_x)) & ((1u << W) - 1u);
             if (won == 0) continue;
-            SpanColors out;
-            shade_span_lanes_1x(shader, tri, x0, y, won, out);
-            write_span_1x(x0, y, out, nullptr, settings.object_id, target);
+            SpanColors<W> out;
+            shade_span_lanes_1x<W>(shader, tri, x0, y, won, out);
+            write_span_1x<W>(x0, y, out, nullptr, settings.object_id, target);
         }
     }
 }
 
-// One triangle inside one tile (inclusive pixel bounds), at any sample count.
-template <Shader S, int N>
+// One triangle inside one tile (inclusive pixel bounds), at any sample count; spans of W
+// pixels at 1×.
+template <int W, Shader S, int N>
 void rasterize_in_tile(const S& shader, const SetupTriangle<N>& tri, const TileRect& tile,
                        const DrawSettings& settings, const RenderTarget& target,
                        std::uint64_t& fragments) {
@@ -198,7 +197,7 @@ void rasterize_in_tile(const S& shader, const SetupTriangle<N>& tri, const TileR
     const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
     const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
     if (target.samples == 1) {
-        rasterize_in_tile_1x(shader, tri, tile, settings, target, fragments);
+        rasterize_in_tile_1x<W>(shader, tri, tile, settings, target, fragments);
         return;
     }
     const std::uint32_t all_samples = (1u << target.samples) - 1;

@@ -1,0 +1,123 @@
+#pragma once
+// A draw's two tile loops that shade (every binned triangle of a tile, tile_raster.hpp's
+// rasterize_in_tile; and deferred shading's second pass, shade_won_in_tile_1x), compiled once
+// per instruction-set tier, the tier chosen at run time with the SIMD target in use
+// (raster/simd_target.hpp: BROUGHAM_SIMD forces it):
+//
+//   tier       SIMD targets               span width (raster/shader.hpp)
+//   baseline   scalar, ssse3, sse4        4 lanes: SSE2, the x86-64 baseline
+//   avx2       avx2                       8 lanes, AVX2
+//   avx512     avx512 and better          8 lanes, AVX-512 (VL: 32 registers, masked forms)
+//
+// Each tier's loop is a function template of its own name with GCC's `target` attribute and
+// `flatten`: everything it calls is inlined into it — the tile raster, the pixel stage and the
+// shader's `fragment` and `fragment_span`, a program's own shaders as much as the built-in
+// ones — and compiled there with that tier's instructions. Nothing else is: a function that
+// stays out of line (a kernel of tile_kernels.hpp, a library call) is the baseline's, so no
+// code a baseline CPU runs holds a wider instruction, and no two tiers share a symbol the
+// linker could mix up. FloatLanes computes lane-wise IEEE operations only, so every tier
+// gives the same bits (TiledRasterizerIdentity.EverySimdTargetGivesTheReferenceBits).
+
+#include <cstdint>
+
+#include "brougham/raster/detail/frame_arena.hpp"
+#include "brougham/raster/detail/tile_raster.hpp"
+#include "brougham/raster/draw_call.hpp"
+#include "brougham/raster/shader.hpp"
+#include "brougham/raster/triangle_setup.hpp"
+
+namespace brougham::raster::detail {
+
+enum class SpanTier { baseline, avx2, avx512 };
+
+// The tier of the SIMD target in use (defined in simd_target.cpp).
+SpanTier span_tier_in_use();
+
+// The triangles binned into one tile, in bin order.
+template <int N>
+struct BinnedTriangles {
+    const SetupTriangle<N>* triangles;
+    const std::uint32_t* first;
+    const std::uint32_t* last;
+};
+
+template <int W, Shader S, int N>
+void rasterize_binned(const S& shader, const DrawSettings& settings, const BinnedTriangles<N>& bin,
+                      TileTask& task) {
+    for (const std::uint32_t* t = bin.first; t != bin.last; ++t)
+        rasterize_in_tile<W>(shader, bin.triangles[*t], task.rect, settings, task.target,
+                             task.fragments);
+}
+
+// Deferred shading's second pass: each triangle takes the id task.next_id++, as in the first.
+template <int W, Shader S, int N>
+void shade_won_binned(const S& shader, const DrawSettings& settings, const BinnedTriangles<N>& bin,
+                      TileTask& task) {
+    for (const std::uint32_t* t = bin.first; t != bin.last; ++t)
+        shade_won_in_tile_1x<W>(shader, bin.triangles[*t], task.next_id++, task.rect, settings,
+                                task.target, task.winners);
+}
+
+template <Shader S, int N>
+struct TileLoops {
+    using Loop = void (*)(const S&, const DrawSettings&, const BinnedTriangles<N>&, TileTask&);
+    Loop rasterize;
+    Loop shade_won;
+};
+
+template <Shader S, int N>
+[[gnu::flatten]] void rasterize_binned_baseline(const S& shader, const DrawSettings& settings,
+                                                const BinnedTriangles<N>& bin, TileTask& task) {
+    rasterize_binned<4>(shader, settings, bin, task);
+}
+template <Shader S, int N>
+[[gnu::flatten]] void shade_won_binned_baseline(const S& shader, const DrawSettings& settings,
+                                                const BinnedTriangles<N>& bin, TileTask& task) {
+    shade_won_binned<4>(shader, settings, bin, task);
+}
+
+#if defined(__x86_64__)
+template <Shader S, int N>
+[[gnu::target("avx2"), gnu::flatten]] void
+rasterize_binned_avx2(const S& shader, const DrawSettings& settings, const BinnedTriangles<N>& bin,
+                      TileTask& task) {
+    rasterize_binned<8>(shader, settings, bin, task);
+}
+template <Shader S, int N>
+[[gnu::target("avx2"), gnu::flatten]] void
+shade_won_binned_avx2(const S& shader, const DrawSettings& settings, const BinnedTriangles<N>& bin,
+                      TileTask& task) {
+    shade_won_binned<8>(shader, settings, bin, task);
+}
+template <Shader S, int N>
+[[gnu::target("avx2,avx512f,avx512vl,avx512bw,avx512dq"), gnu::flatten]] void
+rasterize_binned_avx512(const S& shader, const DrawSettings& settings,
+                        const BinnedTriangles<N>& bin, TileTask& task) {
+    rasterize_binned<8>(shader, settings, bin, task);
+}
+template <Shader S, int N>
+[[gnu::target("avx2,avx512f,avx512vl,avx512bw,avx512dq"), gnu::flatten]] void
+shade_won_binned_avx512(const S& shader, const DrawSettings& settings,
+                        const BinnedTriangles<N>& bin, TileTask& task) {
+    shade_won_binned<8>(shader, settings, bin, task);
+}
+#endif
+
+// The loops of `tier` (on other architectures than x86-64, the baseline's for every tier).
+template <Shader S, int N>
+TileLoops<S, N> tile_loops_for(SpanTier tier) {
+#if defined(__x86_64__)
+    switch (tier) {
+    case SpanTier::avx512:
+        return {rasterize_binned_avx512<S, N>, shade_won_binned_avx512<S, N>};
+    case SpanTier::avx2:
+        return {rasterize_binned_avx2<S, N>, shade_won_binned_avx2<S, N>};
+    case SpanTier::baseline:
+        break;
+    }
+#endif
+    (void)tier;
+    return {rasterize_binned_baseline<S, N>, shade_won_binned_baseline<S, N>};
+}
+
+} // namespace brougham::raster::detail
