@@ -127,14 +127,12 @@ private:
         r.v_ = v;
         return r;
     }
-    // A braced list of W copies: the form GCC turns into one broadcast.
+    // Lane 0 shuffled into every lane. (A braced list of W copies is the obvious form, but
+    // GCC splits it into halves built lane by lane when it inlines it into AVX code.)
     static Vector broadcast(float x) {
-        if constexpr (W == 4)
-            return Vector{x, x, x, x};
-        else if constexpr (W == 8)
-            return Vector{x, x, x, x, x, x, x, x};
-        else
-            return Vector{x, x, x, x, x, x, x, x, x, x, x, x, x, x, x, x};
+        Vector v = {};
+        v[0] = x;
+        return __builtin_shuffle(v, typename detail::LaneVectors<W>::Int{});
     }
 
     Vector v_;
