@@ -28,12 +28,6 @@ using IntLanes = hn::RebindToSigned<FloatLanes>;
 // Lane i's bit, 1 << i, for turning a row's coverage bits into a lane mask.
 alignas(32) constexpr std::uint32_t lane_bits[coverage_block] = {1, 2, 4, 8, 16, 32, 64, 128};
 
-int count_bits(std::uint32_t bits) {
-    int count = 0;
-    for (; bits != 0; bits &= bits - 1) ++count;
-    return count;
-}
-
 // One triangle's first pass, its values broadcast to lanes once.
 class RowDepthTest {
 public:
@@ -131,12 +125,13 @@ std::uint64_t test_covered_rows(const DepthPassTriangle& tri, const TileRect& ti
             const std::uint32_t full_row = ((1u << width) - 1u) << first_column;
             const std::uint64_t mask =
                 full ? 0 : tri.edges.coverage_1x(bx, by, first_column, width, rows);
+            // Counted once per block: a full block's count is known, a partial one's is one
+            // population count (a count per row cost as much as a row's depth test).
+            count += full ? std::uint64_t(width * rows) : std::uint64_t(hwy::PopCount(mask));
             for (int row = 0; row < rows; ++row) {
                 const std::uint32_t bits =
                     full ? full_row : std::uint32_t(mask >> (block * row)) & 0xFFu;
-                if (bits == 0) continue;
-                count += std::uint64_t(count_bits(bits));
-                test.row(bx, by + row, bits);
+                if (bits != 0) test.row(bx, by + row, bits);
             }
         }
     }
