@@ -52,29 +52,36 @@ constexpr Thresholds build_thresholds() {
     return thresholds;
 }
 
+// The bucket entries of srgb_encode_table.hpp from the thresholds: each bucket's code is the
+// number of thresholds at or below its first float, and its step the low bits of the next
+// threshold when that lies inside the bucket. The code steps at most once inside a bucket (the
+// static_assert below), so that is every step.
 constexpr SrgbEncodeTable build_encode_table() {
     SrgbEncodeTable t{};
     const Thresholds thresholds = build_thresholds();
-    for (std::size_t k = 0; k < thresholds.size(); ++k) t.thresholds[k] = thresholds[k];
-    t.thresholds[255] = std::numeric_limits<float>::infinity();
     std::size_t below = 0; // thresholds ≤ the bucket's first float; buckets ascend
     for (std::size_t b = 0; b < srgb_bucket_count; ++b) {
         const float first = std::bit_cast<float>(std::uint32_t(b) << srgb_bucket_shift);
         while (below < thresholds.size() && thresholds[below] <= first) ++below;
-        t.bucket_code[b] = std::uint8_t(below);
+        std::uint32_t step = srgb_low_mask + 1; // no step inside the bucket
+        if (below < thresholds.size()) {
+            const std::uint32_t next = std::bit_cast<std::uint32_t>(thresholds[below]);
+            if (next >> srgb_bucket_shift == b) step = next & srgb_low_mask;
+        }
+        t.buckets[b] = std::uint32_t(below) << srgb_code_shift | step;
     }
     return t;
 }
 
 // The most thresholds inside one bucket above its first float: the steps an encode may take
 // past its bucket's code.
-constexpr int most_steps_in_a_bucket(const SrgbEncodeTable& t) {
+constexpr int most_steps_in_a_bucket(const Thresholds& thresholds) {
     std::array<int, srgb_bucket_count> steps{};
-    for (std::size_t k = 0; k < 255; ++k) {
-        const std::uint32_t bits = std::bit_cast<std::uint32_t>(t.thresholds[k]);
+    for (const float threshold : thresholds) {
+        const std::uint32_t bits = std::bit_cast<std::uint32_t>(threshold);
         const std::size_t b = bits >> srgb_bucket_shift;
         if (b < srgb_bucket_count &&
-            t.thresholds[k] > std::bit_cast<float>(std::uint32_t(b) << srgb_bucket_shift))
+            threshold > std::bit_cast<float>(std::uint32_t(b) << srgb_bucket_shift))
             ++steps[b];
     }
     int most = 0;
@@ -98,9 +105,9 @@ constexpr DecodeTable decode_table = build_decode_table();
 // Both tables are baked into the executable by the compiler: no start-up work, and no libm.
 extern constexpr SrgbEncodeTable srgb_encode_table = build_encode_table();
 
-// At most one step past a bucket's code, so the encode is two loads and a compare, no branch
-// on the value beyond the range checks (srgb_encode_table.hpp's encode_srgb_with).
-static_assert(most_steps_in_a_bucket(srgb_encode_table) <= 1);
+// At most one step past a bucket's code, so the encode is one load and a compare, no branch on
+// the value beyond the range checks (srgb_encode_table.hpp's encode_srgb_with).
+static_assert(most_steps_in_a_bucket(build_thresholds()) <= 1);
 
 double srgb_from_linear_exact(double linear) {
     return srgb_from_linear(linear);

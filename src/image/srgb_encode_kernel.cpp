@@ -4,7 +4,7 @@
 // only the code between HWY_BEFORE_NAMESPACE and HWY_AFTER_NAMESPACE is compiled for it) and
 // dispatched at run time (brougham/raster/simd_target.hpp). Every target gives the bytes of
 // the scalar encode_srgb_with (srgb_encode_table.hpp): one IEEE multiply by the scale per
-// component (no FMA), the same compares, and the same two table reads, as gathers.
+// component (no FMA), the same compares, and the same table read, as a gather.
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "image/srgb_encode_kernel.cpp"
@@ -33,7 +33,6 @@ template <class DF>
 HWY_INLINE hn::Vec<hn::RebindToSigned<DF>> encode_lanes(DF df, hn::Vec<DF> linear,
                                                         std::size_t& nans) {
     const hn::RebindToSigned<DF> di;
-    const hn::RebindToUnsigned<DF> du;
     const SrgbEncodeTable& table = srgb_encode_table;
     nans += hn::CountTrue(df, hn::Ne(linear, linear));
     const auto saturated = hn::RebindMask(di, hn::Ge(linear, hn::Set(df, 1.0f)));
@@ -42,15 +41,15 @@ HWY_INLINE hn::Vec<hn::RebindToSigned<DF>> encode_lanes(DF df, hn::Vec<DF> linea
     // No lane to look up (a background of black or of saturated colour): no gathers.
     if (hn::AllFalse(di, inside)) return hn::IfThenElseZero(saturated, hn::Set(di, 255));
     // The bucket of each lane inside; bucket 0 for the others keeps every read in the table.
-    const auto bucket = hn::IfThenElseZero(
-        inside, hn::BitCast(di, hn::ShiftRight<srgb_bucket_shift>(hn::BitCast(du, linear))));
-    const auto code =
-        hn::And(hn::GatherOffset(
-                    di, reinterpret_cast<const std::int32_t*>(table.bucket_code.data()), bucket),
-                hn::Set(di, 0xFF));
-    const auto threshold = hn::GatherIndex(df, table.thresholds.data(), code);
-    const auto step =
-        hn::IfThenElseZero(hn::RebindMask(di, hn::Le(threshold, linear)), hn::Set(di, 1));
+    const auto bits = hn::BitCast(di, linear);
+    const auto bucket = hn::IfThenElseZero(inside, hn::ShiftRight<srgb_bucket_shift>(bits));
+    const auto entry =
+        hn::GatherIndex(di, reinterpret_cast<const std::int32_t*>(table.buckets.data()), bucket);
+    // The entry's code, plus one from the low bits of its step up (all values below 2^25).
+    const auto code = hn::ShiftRight<srgb_code_shift>(entry);
+    const auto below_step = hn::Lt(hn::And(bits, hn::Set(di, std::int32_t(srgb_low_mask))),
+                                   hn::And(entry, hn::Set(di, std::int32_t(srgb_step_mask))));
+    const auto step = hn::IfThenZeroElse(below_step, hn::Set(di, 1));
     return hn::IfThenElse(saturated, hn::Set(di, 255),
                           hn::IfThenElseZero(inside, hn::Add(code, step)));
 }
