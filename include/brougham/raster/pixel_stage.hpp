@@ -169,7 +169,9 @@ std::uint32_t test_span_depth_1x(const SetupTriangle<N>& tri, int x0, int y, std
 }
 
 // Step 2: the shader's colours for the lanes `lanes` (not 0); out.kept says which it kept.
-// The varyings of all lanes are evaluated as interpolate_fragment evaluates them for one.
+// The varyings the shader reads are evaluated in every lane as interpolate_fragment evaluates
+// them for one; the others are 0 without their division (a span's divisions are a good part of
+// its cost, and a component that is not read may hold anything).
 template <int W, Shader S, int N>
 void shade_span_lanes_1x(const S& shader, const SetupTriangle<N>& tri, int x0, int y,
                          std::uint32_t lanes, SpanColors<W>& out) {
@@ -180,7 +182,10 @@ void shade_span_lanes_1x(const S& shader, const SetupTriangle<N>& tri, int x0, i
     const FloatLanes<W> dx = span.x - tri.reference_x();
     const float dy = span.y - tri.reference_y();
     span.inv_w = tri.inv_w.at_offset(dx, dy);
-    for (int k = 0; k < N; ++k) span.varyings[k] = tri.varyings[k].at_offset(dx, dy) / span.inv_w;
+    const VaryingMask read = varyings_read_by(shader);
+    for (int k = 0; k < N; ++k)
+        span.varyings[k] =
+            (read >> k) & 1u ? tri.varyings[k].at_offset(dx, dy) / span.inv_w : FloatLanes<W>(0.0f);
     span.front_facing = tri.front_facing;
     span.lanes = lanes;
     span.varying_planes = tri.varyings.data();
