@@ -152,21 +152,6 @@ void DepthTest1x(const DepthPassTriangle& tri, const TileRect& tile, const Rende
     *fragments += test_covered_rows(tri, tile, target, test);
 }
 
-std::uint64_t WonInRow(const std::uint32_t* winners, std::uint32_t id, int count) {
-    const UintLanes du;
-    const int lanes = int(hn::Lanes(du));
-    const auto wanted = hn::Set(du, id);
-    std::uint64_t won = 0;
-    int i = 0;
-    for (; i + lanes <= count; i += lanes) {
-        std::uint8_t bits[8] = {};
-        hn::StoreMaskBits(du, hn::Eq(hn::LoadU(du, winners + i), wanted), bits);
-        won |= std::uint64_t(bits[0]) << i;
-    }
-    for (; i < count; ++i) won |= std::uint64_t(winners[i] == id) << i;
-    return won;
-}
-
 } // namespace HWY_NAMESPACE
 } // namespace brougham::raster::detail
 HWY_AFTER_NAMESPACE();
@@ -176,7 +161,6 @@ namespace brougham::raster::detail {
 
 HWY_EXPORT(DepthPass1x);
 HWY_EXPORT(DepthTest1x);
-HWY_EXPORT(WonInRow);
 
 void depth_test_1x(const DepthPassTriangle& tri, const TileRect& tile, const RenderTarget& target,
                    std::uint64_t* passed, std::uint64_t& fragments) {
@@ -186,10 +170,6 @@ void depth_test_1x(const DepthPassTriangle& tri, const TileRect& tile, const Ren
 void depth_pass_1x(const DepthPassTriangle& tri, std::uint32_t id, const TileRect& tile,
                    const RenderTarget& target, std::uint32_t* winners, std::uint64_t& fragments) {
     HWY_DYNAMIC_DISPATCH(DepthPass1x)(tri, id, tile, target, winners, &fragments);
-}
-
-std::uint64_t won_in_row(const std::uint32_t* winners, std::uint32_t id, int count) {
-    return HWY_DYNAMIC_DISPATCH(WonInRow)(winners, id, count);
 }
 
 } // namespace brougham::raster::detail

@@ -103,6 +103,9 @@ void TiledRasterizer::run_pass(bool last, DrawStats& stats) {
         bool running = false;
         std::uint32_t run_id = 0;
         const auto shade_run = [&](std::size_t end) {
+            samples.won_spans().sort(task.winners, task.target, rect, run_id,
+                                     task.next_id - run_id);
+            task.won = &samples.won_spans();
             task.next_id = run_id;
             for (std::size_t i = run; i < end; ++i)
                 frame_.ranges[i].draw->shade_pass(*frame_.ranges[i].range, tile, task);

@@ -24,6 +24,7 @@
 
 #include "brougham/raster/detail/tile_bins.hpp"
 #include "brougham/raster/detail/tile_grid.hpp"
+#include "brougham/raster/detail/won_spans.hpp"
 #include "brougham/raster/draw_stats.hpp"
 #include "brougham/raster/render_target.hpp"
 #include "brougham/raster/triangle_setup.hpp"
@@ -79,7 +80,8 @@ struct TileTask {
     TileRect rect;
     RenderTarget target;              // the tile's own samples (raster/detail/tile_samples.hpp)
     std::uint32_t* winners = nullptr; // per pixel, for deferred shading (tile_raster.hpp)
-    std::uint32_t next_id = 0;        // the id of the next triangle a deferred pass takes
+    const detail::WonSpans* won = nullptr; // the winners sorted by triangle, for its second pass
+    std::uint32_t next_id = 0;             // the id of the next triangle a deferred pass takes
     std::uint64_t fragments = 0;
 };
 

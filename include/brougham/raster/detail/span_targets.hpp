@@ -54,8 +54,8 @@ template <int W, Shader S, int N>
 void shade_won_binned(const S& shader, const DrawSettings& settings, const BinnedTriangles<N>& bin,
                       TileTask& task) {
     for (const std::uint32_t* t = bin.first; t != bin.last; ++t)
-        shade_won_in_tile_1x<W>(shader, bin.triangles[*t], task.next_id++, task.rect, settings,
-                                task.target, task.winners);
+        shade_won_in_tile_1x<W>(shader, bin.triangles[*t], task.won->of(task.next_id++), settings,
+                                task.target);
 }
 
 template <Shader S, int N>

@@ -11,8 +11,6 @@
 //                   the passing pixels' depths written and their bits returned per row, for
 //                   the pixel stage to shade and write colour and id there (a triangle's own
 //                   pixels never overlap, so writing its depths first changes no bit);
-//   won_in_row      deferred shading's second pass's question for one row: which pixels did
-//                   this id win?
 //
 // Both give the bits of the scalar loops they stand for (pixel_stage.hpp, test_span_depth_1x):
 // coverage stays the int64 edge arithmetic of block_coverage.hpp, and each lane's depth is
@@ -49,8 +47,5 @@ void depth_pass_1x(const DepthPassTriangle& tri, std::uint32_t id, const TileRec
 // row per tile row).
 void depth_test_1x(const DepthPassTriangle& tri, const TileRect& tile, const RenderTarget& target,
                    std::uint64_t* passed, std::uint64_t& fragments);
-
-// Bit i set when winners[i] == id, for i in [0, count), count ≤ 64.
-std::uint64_t won_in_row(const std::uint32_t* winners, std::uint32_t id, int count);
 
 } // namespace brougham::raster::detail

@@ -8,10 +8,12 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <span>
 
 #include "brougham/raster/detail/block_coverage.hpp"
 #include "brougham/raster/detail/tile_grid.hpp"
 #include "brougham/raster/detail/tile_kernels.hpp"
+#include "brougham/raster/detail/won_spans.hpp"
 #include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/pixel_stage.hpp"
 #include "brougham/raster/render_target.hpp"
@@ -152,7 +154,8 @@ void rasterize_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, const Ti
 // pixel stage does but shade: it counts fragments and overdraw, tests depth and, where a
 // fragment passes, writes its depth and records the triangle's id as the pixel's winner. The
 // second pass takes the same triangles in the same order (the same ids) and shades each at the
-// pixels it won, writing colour and object id. A pixel's last passing fragment is the one
+// pixels it won (the spans the won-spans index of raster/detail/won_spans.hpp sorted to its id),
+// writing colour and object id. A pixel's last passing fragment is the one
 // whose colour, depth and id the immediate pixel stage leaves, and every triangle's later
 // fragments are nearer, so the winner of the first pass is that fragment: the same bits, with
 // each pixel shaded once however many triangles cover it. Ids only grow within a tile's
@@ -165,26 +168,17 @@ void depth_in_tile_1x(const SetupTriangle<N>& tri, std::uint32_t id, const TileR
 }
 
 template <int W, Shader S, int N>
-void shade_won_in_tile_1x(const S& shader, const SetupTriangle<N>& tri, std::uint32_t id,
-                          const TileRect& tile, const DrawSettings& settings,
-                          const RenderTarget& target, const std::uint32_t* winners) {
-    const int x_lo = std::max(tri.min_x, tile.x0), x_hi = std::min(tri.max_x, tile.x1);
-    const int y_lo = std::max(tri.min_y, tile.y0), y_hi = std::min(tri.max_y, tile.y1);
-    // Spans on the tile's span grid, as the first pass made them.
-    const int first_x = tile.x0 + ((x_lo - tile.x0) / W) * W;
-    // Whole spans: the last may reach past x_hi, never past the tile's storage row.
-    const int count = (x_hi - first_x + W) / W * W;
-    for (int y = y_lo; y <= y_hi; ++y) {
-        const std::uint64_t row = won_in_row(winners + target.pixel(first_x, y), id, count);
-        if (row == 0) continue;
-        for (int x0 = first_x; x0 <= x_hi; x0 += W) {
-            const std::uint32_t won = std::uint32_t(row >> (x0 - first_x)) & ((1u << W) - 1u);
-            if (won == 0) continue;
+void shade_won_in_tile_1x(const S& shader, const SetupTriangle<N>& tri,
+                          std::span<const WonSpan> won, const DrawSettings& settings,
+                          const RenderTarget& target) {
+    for (const WonSpan& span : won)
+        for (int first = 0; first < coverage_block; first += W) {
+            const std::uint32_t lanes = (span.lanes >> first) & ((1u << W) - 1u);
+            if (lanes == 0) continue;
             SpanColors<W> out;
-            shade_span_lanes_1x<W>(shader, tri, x0, y, won, out);
-            write_span_1x<W>(x0, y, out, nullptr, settings.object_id, target);
+            shade_span_lanes_1x<W>(shader, tri, span.x0 + first, span.y, lanes, out);
+            write_span_1x<W>(span.x0 + first, span.y, out, nullptr, settings.object_id, target);
         }
-    }
 }
 
 // One triangle inside one tile (inclusive pixel bounds), at any sample count; spans of W

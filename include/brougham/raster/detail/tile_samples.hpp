@@ -19,6 +19,7 @@
 #include <glm/vec4.hpp>
 
 #include "brougham/raster/detail/tile_grid.hpp"
+#include "brougham/raster/detail/won_spans.hpp"
 #include "brougham/raster/frame_outputs.hpp"
 #include "brougham/raster/framebuffer.hpp"
 #include "brougham/raster/render_target.hpp"
@@ -65,12 +66,15 @@ public:
     // is reset first).
     std::uint32_t* winners() { return winners_.data(); }
     std::uint32_t take_ids(std::uint64_t count);
+    // Room for the winners sorted by triangle (raster/detail/won_spans.hpp).
+    detail::WonSpans& won_spans() { return won_spans_; }
 
 private:
     std::vector<glm::vec4> colors_;
     std::vector<float> depths_, since_;
     std::vector<std::uint32_t> ids_, overdraw_, winners_;
     std::uint32_t next_id_ = 1; // winners_ starts at 0: no id
+    detail::WonSpans won_spans_;
 };
 
 } // namespace brougham::raster
