@@ -93,8 +93,7 @@ void TiledRasterizer::run_pass(bool last, DrawStats& stats) {
         if (deferrable) {
             std::uint64_t box_pixels = 0;
             for (const RecordedRange& r : frame_.ranges)
-                if (!r.range->bins.empty(tile))
-                    box_pixels += r.draw->box_pixels(*r.range, tile, rect);
+                box_pixels += r.range->bins.box_pixels(tile);
             const std::uint64_t pixels =
                 std::uint64_t(rect.x1 - rect.x0 + 1) * std::uint64_t(rect.y1 - rect.y0 + 1);
             deferrable = box_pixels > deferred_box_overlap * pixels;

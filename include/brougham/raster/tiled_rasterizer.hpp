@@ -84,18 +84,6 @@ public:
             detail::depth_in_tile_1x(triangles[*t], task.next_id++, task.rect, task.target,
                                      task.winners, task.fragments);
     }
-    std::uint64_t box_pixels(const RangeRecord& range, int tile,
-                             const TileRect& rect) const override {
-        const SetupTriangle<N>* triangles = range.triangles<SetupTriangle<N>>();
-        std::uint64_t pixels = 0;
-        for (const std::uint32_t* t = range.bins.begin(tile); t != range.bins.end(tile); ++t) {
-            const SetupTriangle<N>& tri = triangles[*t];
-            const int w = std::min(tri.max_x, rect.x1) - std::max(tri.min_x, rect.x0) + 1;
-            const int h = std::min(tri.max_y, rect.y1) - std::max(tri.min_y, rect.y0) + 1;
-            pixels += std::uint64_t(w) * std::uint64_t(h);
-        }
-        return pixels;
-    }
     void shade_pass(const RangeRecord& range, int tile, TileTask& task) const override {
         loops_.shade_won(shader_, settings_, binned(range, tile), task);
     }

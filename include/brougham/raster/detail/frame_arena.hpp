@@ -102,10 +102,6 @@ public:
     // takes the id task.next_id++), then the second, started again from the first pass's ids.
     virtual void depth_pass(const RangeRecord& range, int tile, TileTask& task) const = 0;
     virtual void shade_pass(const RangeRecord& range, int tile, TileTask& task) const = 0;
-    // The pixels of `rect` that the pixel boxes of the triangles binned into `tile` cover, with
-    // multiplicity: how much overdraw the tile may see.
-    virtual std::uint64_t box_pixels(const RangeRecord& range, int tile,
-                                     const TileRect& rect) const = 0;
 
 private:
     bool discards_;
