@@ -132,7 +132,12 @@ private:
     static Vector broadcast(float x) {
         Vector v = {};
         v[0] = x;
-        return __builtin_shuffle(v, typename detail::LaneVectors<W>::Int{});
+        if constexpr (W == 4)
+            return __builtin_shufflevector(v, v, 0, 0, 0, 0);
+        else if constexpr (W == 8)
+            return __builtin_shufflevector(v, v, 0, 0, 0, 0, 0, 0, 0, 0);
+        else
+            return __builtin_shufflevector(v, v, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
     }
 
     Vector v_;
