@@ -9,7 +9,6 @@
 // much overdraw a tile may see (raster/tiled_rasterizer.cpp), had here from the boxes the pass
 // reads anyway.
 
-#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -26,17 +25,10 @@ public:
         box_pixels_.assign(std::size_t(grid.tile_count()), 0);
         for (std::uint32_t t = 0; t < triangle_count; ++t)
             boxes(t, [&](int x0, int y0, int x1, int y1) {
-                for (int ty = y0 / tile_size; ty <= y1 / tile_size; ++ty) {
-                    const int rows = std::min(y1, ty * tile_size + tile_size - 1) -
-                                     std::max(y0, ty * tile_size) + 1;
-                    for (int tx = x0 / tile_size; tx <= x1 / tile_size; ++tx) {
-                        const int columns = std::min(x1, tx * tile_size + tile_size - 1) -
-                                            std::max(x0, tx * tile_size) + 1;
-                        const std::size_t tile = std::size_t(ty * grid.columns() + tx);
-                        ++offsets_[tile + 1];
-                        box_pixels_[tile] += std::uint32_t(rows * columns);
-                    }
-                }
+                grid.for_each_tile_part(x0, y0, x1, y1, [&](int tile, int pixels) {
+                    ++offsets_[std::size_t(tile) + 1];
+                    box_pixels_[std::size_t(tile)] += std::uint32_t(pixels);
+                });
             });
         for (std::size_t i = 1; i < offsets_.size(); ++i) offsets_[i] += offsets_[i - 1];
         ids_.resize(offsets_.back());

@@ -36,6 +36,20 @@ public:
         for (int ty = y0 / tile_size; ty <= y1 / tile_size; ++ty)
             for (int tx = x0 / tile_size; tx <= x1 / tile_size; ++tx) f(ty * columns_ + tx);
     }
+    // The same, calling f(tile, pixels) with the number of the box's pixels inside the tile
+    // (the box lies inside the frame).
+    template <class F>
+    void for_each_tile_part(int x0, int y0, int x1, int y1, F&& f) const {
+        for (int ty = y0 / tile_size; ty <= y1 / tile_size; ++ty) {
+            const int rows =
+                std::min(y1, ty * tile_size + tile_size - 1) - std::max(y0, ty * tile_size) + 1;
+            for (int tx = x0 / tile_size; tx <= x1 / tile_size; ++tx) {
+                const int columns =
+                    std::min(x1, tx * tile_size + tile_size - 1) - std::max(x0, tx * tile_size) + 1;
+                f(ty * columns_ + tx, rows * columns);
+            }
+        }
+    }
 
 private:
     int width_, height_, columns_, rows_;
