@@ -37,11 +37,6 @@ struct LaneVectors<8> {
     typedef float Float __attribute__((vector_size(32)));
     typedef std::int32_t Int __attribute__((vector_size(32)));
 };
-template <>
-struct LaneVectors<16> {
-    typedef float Float __attribute__((vector_size(64)));
-    typedef std::int32_t Int __attribute__((vector_size(64)));
-};
 
 } // namespace detail
 
@@ -134,10 +129,8 @@ private:
         v[0] = x;
         if constexpr (W == 4)
             return __builtin_shufflevector(v, v, 0, 0, 0, 0);
-        else if constexpr (W == 8)
-            return __builtin_shufflevector(v, v, 0, 0, 0, 0, 0, 0, 0, 0);
         else
-            return __builtin_shufflevector(v, v, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
+            return __builtin_shufflevector(v, v, 0, 0, 0, 0, 0, 0, 0, 0);
     }
 
     Vector v_;
