@@ -25,7 +25,8 @@ void WonSpans::sort(const std::uint32_t* winners, const RenderTarget& target, co
     found_.clear();
     found_id_.clear();
     first_.assign(std::size_t(count) + 1, 0);
-    // Each span's winners, a span with one winner (the common case) in one compare.
+    // Each span's winners: one pass over its lanes per distinct winner, so a span with one
+    // winner (the common case) takes one.
     for (int y = rect.y0; y <= rect.y1; ++y)
         for (int x0 = rect.x0; x0 <= rect.x1; x0 += span) {
             const std::uint32_t* w = winners + target.pixel(x0, y);

@@ -63,12 +63,12 @@ inline std::uint64_t full_block_mask(int columns, int rows) {
 // 8-pixel grid (tiles are 64 wide), so a block row never leaves the tile; they are
 // classified from the edge functions' extremes over their pixel centres, and a partial
 // block gets its 64-bit coverage mask from 8-lane integer rows
-// (raster/detail/block_coverage.hpp). Calls span(x0, y, mask) for each span of W pixels
-// (4 or 8: raster/shader.hpp) of a block row that the triangle covers (bit i of mask for pixel (x0
-// + i, y), never 0). The target is the tile's own storage, whose rows are the tile's whole width,
-// so a span cut by the frame's right edge still lies in it (its lanes past the edge are never
-// covered). Pixel order only matters within one triangle's fragments, which never overlap, so block
-// and lane order do not change bits.
+// (raster/detail/block_coverage.hpp). Calls span(x0, y, mask) for each span of W pixels (4 or
+// 8: raster/shader.hpp) of a block row that the triangle covers (bit i of mask for pixel
+// (x0 + i, y), never 0). The target is the tile's own storage, whose rows are the tile's whole
+// width, so a span cut by the frame's right edge still lies in it (its lanes past the edge are
+// never covered). Pixel order only matters within one triangle's fragments, which never
+// overlap, so block and lane order do not change bits.
 template <int W, int N, class Span>
 void for_each_covered_span_1x(const SetupTriangle<N>& tri, const TileRect& tile, int frame_width,
                               Span&& span) {
