@@ -45,8 +45,9 @@ struct FrameSpec {
 
 // Gives every output the frame's size, reusing its buffers (a frame of the same size
 // allocates nothing); the framebuffer must already have it (Framebuffer has a fixed size).
-// Throws std::invalid_argument when it does not, or when `depths` is asked of a frame with
-// more than one sample.
+// Throws std::invalid_argument when it does not, when the frame's sides are not in
+// [1, max_image_side] or its samples not 1 or 4, or when `depths` is asked of a frame with more
+// than one sample.
 void size_outputs(const FrameSpec& spec, const FrameOutputs& outputs);
 
 } // namespace brougham::raster
