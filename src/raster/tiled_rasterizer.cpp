@@ -9,9 +9,10 @@ namespace brougham::raster {
 
 namespace {
 
-// A tile is shaded deferred when its triangles' pixel boxes cover it more than this many
-// times over: a box holds about twice its triangle, so about twice that overdraw.
-constexpr std::uint64_t deferred_box_overlap = 4;
+// A tile is shaded deferred when its triangles cover it more than this many times over, by the
+// bins' estimate (TileBins::covered_pixels): deferring costs a second walk over each triangle
+// and pays only where a pixel would otherwise be shaded several times.
+constexpr double deferred_overdraw = 2.0;
 
 } // namespace
 
@@ -87,16 +88,15 @@ void TiledRasterizer::run_pass(bool last, DrawStats& stats) {
         // (raster/detail/tile_raster.hpp), a draw that may discard at once.
         task.winners = samples.winners();
         task.next_id = samples.take_ids(triangles);
-        // Deferring costs a second walk over each triangle's box and pays where pixels are
-        // covered many times over: only then (any choice gives the same bits).
+        // Deferred only where pixels are covered many times over (any choice gives the same
+        // bits).
         bool deferrable = spec.samples == 1;
         if (deferrable) {
-            std::uint64_t box_pixels = 0;
+            double covered = 0;
             for (const RecordedRange& r : frame_.ranges)
-                box_pixels += r.range->bins.box_pixels(tile);
-            const std::uint64_t pixels =
-                std::uint64_t(rect.x1 - rect.x0 + 1) * std::uint64_t(rect.y1 - rect.y0 + 1);
-            deferrable = box_pixels > deferred_box_overlap * pixels;
+                covered += double(r.range->bins.covered_pixels(tile));
+            const double pixels = double(rect.x1 - rect.x0 + 1) * double(rect.y1 - rect.y0 + 1);
+            deferrable = covered > deferred_overdraw * pixels;
         }
         std::size_t run = 0; // the first range of the deferred run, or none
         bool running = false;

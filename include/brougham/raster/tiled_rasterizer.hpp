@@ -9,7 +9,7 @@
 //                     none for a mesh whose vertices each serve one triangle in index order,
 //                     whose vertices the primitive stage shades as it assembles each triangle
 //     primitive stage fixed triangle ranges in parallel, each keeping its own set-up triangles
-//                     in submission order                                  (primitive_stage.hpp)
+//                     in submission order, packed     (primitive_stage.hpp, packed_triangle.hpp)
 //     binning         per range, the ids of its triangles into 64×64-pixel tiles
 //                   — all of it recorded, with the shader, into the frame's arena
 //                   (raster/detail/frame_arena.hpp);
@@ -32,8 +32,9 @@
 // fault costs microseconds (a VM), the faults would outweigh the vertex and set-up stages' own
 // work (bench/RESULTS.md, "Figures moved out of the code"). One frame at a time per rasterizer;
 // whatever a recorded shader points to (textures, shadow maps) must live until end_frame.
-// The same set-up triangles reach each pixel in the same order with the same coverage masks as
-// in the reference rasterizer, and the pixel stage is shared code: hence the same bits.
+// The same set-up triangles (unpacked field for field) reach each pixel in the same order with
+// the same coverage masks as in the reference rasterizer, and the pixel stage is shared code:
+// hence the same bits.
 
 #include <algorithm>
 #include <array>
@@ -50,6 +51,7 @@
 #include "brougham/core/float_environment.hpp"
 #include "brougham/core/stopwatch.hpp"
 #include "brougham/raster/detail/frame_arena.hpp"
+#include "brougham/raster/detail/packed_triangle.hpp"
 #include "brougham/raster/detail/span_targets.hpp"
 #include "brougham/raster/detail/tile_grid.hpp"
 #include "brougham/raster/detail/tile_raster.hpp"
@@ -69,32 +71,36 @@ namespace brougham::raster {
 template <Shader S, int N>
 class DrawRecord final : public RecordedDraw {
 public:
-    DrawRecord(const S& shader, const DrawSettings& settings)
+    DrawRecord(const S& shader, const DrawSettings& settings, const detail::PackedLayout& layout)
         : RecordedDraw(may_discard(shader))
         , shader_(shader)
         , settings_(settings)
+        , layout_(layout)
         , loops_(detail::tile_loops_for<S, N>(detail::span_tier_in_use())) {}
 
     void rasterize(const RangeRecord& range, int tile, TileTask& task) const override {
         loops_.rasterize(shader_, settings_, binned(range, tile), task);
     }
     void depth_pass(const RangeRecord& range, int tile, TileTask& task) const override {
-        const SetupTriangle<N>* triangles = range.triangles<SetupTriangle<N>>();
-        for (const std::uint32_t* t = range.bins.begin(tile); t != range.bins.end(tile); ++t)
-            detail::depth_in_tile_1x(triangles[*t], task.next_id++, task.rect, task.target,
-                                     task.winners, task.fragments);
+        SetupTriangle<N> tri{}; // the first pass reads no varying plane
+        for (const std::uint32_t* t = range.bins.begin(tile); t != range.bins.end(tile); ++t) {
+            detail::unpack_geometry(range.record(*t), tri);
+            detail::depth_in_tile_1x(tri, task.next_id++, task.rect, task.target, task.winners,
+                                     task.fragments);
+        }
     }
     void shade_pass(const RangeRecord& range, int tile, TileTask& task) const override {
         loops_.shade_won(shader_, settings_, binned(range, tile), task);
     }
 
 private:
-    static detail::BinnedTriangles<N> binned(const RangeRecord& range, int tile) {
-        return {range.triangles<SetupTriangle<N>>(), range.bins.begin(tile), range.bins.end(tile)};
+    detail::BinnedTriangles binned(const RangeRecord& range, int tile) const {
+        return {&range, &layout_, range.bins.begin(tile), range.bins.end(tile)};
     }
 
     S shader_;
     DrawSettings settings_;
+    detail::PackedLayout layout_;
     detail::TileLoops<S, N> loops_;
 };
 
@@ -186,17 +192,17 @@ private:
         const std::size_t range_count =
             (draw_last - draw_first + triangles_per_range - 1) / triangles_per_range;
         const VaryingMask fit = varyings_read_by(shader);
+        const detail::PackedLayout layout = detail::PackedLayout::of(fit, N);
         const RecordedDraw* record = nullptr; // made again after a pass, which frees it
         for (std::size_t batch = 0; batch < range_count; batch += ranges_per_batch) {
             const std::size_t batch_ranges = std::min(ranges_per_batch, range_count - batch);
             if (!frame_.ranges.empty() &&
-                arena_bytes_ + batch_ranges * triangles_per_range * sizeof(SetupTriangle<N>) >
-                    arena_budget) {
+                arena_bytes_ + batch_ranges * triangles_per_range * layout.bytes > arena_budget) {
                 run_pass(false, stats);
                 record = nullptr;
                 timer.lap_ms();
             }
-            if (!record) record = &frame_arena_.make<DrawRecord<S, N>>(shader, settings);
+            if (!record) record = &frame_arena_.make<DrawRecord<S, N>>(shader, settings, layout);
             std::array<RangeRecord*, ranges_per_batch> ranges{};
             for (std::size_t r = 0; r < batch_ranges; ++r) ranges[r] = &frame_arena_.next_range();
             tbb::parallel_for(std::size_t(0), batch_ranges, [&](std::size_t r) {
@@ -206,8 +212,10 @@ private:
                 const std::size_t last = std::min(draw_last, first + triangles_per_range);
                 // Room for every triangle up front: growing by doubling would copy them again.
                 // (A clipped triangle may fan into several; that rare case grows.)
-                range.start<SetupTriangle<N>>(last - first);
-                const auto keep = [&](const SetupTriangle<N>& tri) { range.push(tri); };
+                range.start(layout.bytes, last - first);
+                const auto keep = [&](const SetupTriangle<N>& tri) {
+                    detail::pack(tri, layout, range.push());
+                };
                 if (shade_in_assembly)
                     run_primitive_stage_of<N>(
                         [&](std::uint32_t i) { return shade_vertex(shader, mesh, i); },
@@ -223,10 +231,9 @@ private:
             tbb::parallel_for(std::size_t(0), batch_ranges, [&](std::size_t r) {
                 const IeeeFloatScope ieee;
                 RangeRecord& range = *ranges[r];
-                const SetupTriangle<N>* triangles = range.triangles<SetupTriangle<N>>();
                 range.bins.build(frame_.grid, range.size(), [&](std::uint32_t t, auto&& box) {
-                    const SetupTriangle<N>& tri = triangles[t];
-                    box(tri.min_x, tri.min_y, tri.max_x, tri.max_y);
+                    const detail::PackedHead head = detail::packed_head(range.record(t));
+                    box(head.min_x, head.min_y, head.max_x, head.max_y, detail::box_fill(head));
                 });
             });
             for (std::size_t r = 0; r < batch_ranges; ++r) {

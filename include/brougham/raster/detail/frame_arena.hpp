@@ -7,8 +7,9 @@
 //                 pass that reads them ends. The type erasure sits at the boundary between a
 //                 draw and a tile: inside RecordedDraw::rasterize the shader is a template
 //                 parameter again, so no per-fragment call is indirect;
-//   ranges        each fixed range of a draw's triangles: its set-up triangles, constructed in
-//                 place in storage of its own, and its tile bins (RangeRecord).
+//   ranges        each fixed range of a draw's triangles: its set-up triangles, packed in place
+//                 in storage of its own (raster/detail/packed_triangle.hpp), and its tile bins
+//                 (RangeRecord).
 // Blocks and ranges are kept when a pass ends and reused by the next (and by the next frame),
 // so a steady frame faults no page in; bytes() is what the arena holds, and the rasterizer
 // runs a pass before a batch of ranges would take it over its budget.
@@ -27,41 +28,38 @@
 #include "brougham/raster/detail/won_spans.hpp"
 #include "brougham/raster/draw_stats.hpp"
 #include "brougham/raster/render_target.hpp"
-#include "brougham/raster/triangle_setup.hpp"
 
 namespace brougham::raster {
 
-// The set-up triangles of one range of one draw, in submission order, and their tile bins.
+// The packed set-up triangles of one range of one draw (raster/detail/packed_triangle.hpp),
+// in submission order, and their tile bins.
 class RangeRecord {
 public:
-    // Empties the range for triangles of type T, with room for `expected` of them.
-    template <class T>
-    void start(std::size_t expected) {
-        static_assert(std::is_trivially_copyable_v<T> && alignof(T) <= alignof(std::max_align_t));
+    // Empties the range for records of `record_bytes` each, with room for `expected` of them.
+    void start(std::size_t record_bytes, std::size_t expected) {
+        record_bytes_ = record_bytes;
         count_ = 0;
-        reserve(expected * sizeof(T));
+        reserve(expected * record_bytes);
         stats = DrawStats{};
     }
-    // Appends a triangle (every one of the range has the type given to start).
-    template <class T>
-    void push(const T& triangle) {
-        const std::size_t used = std::size_t(count_) * sizeof(T);
-        if (used + sizeof(T) > capacity_) reserve(2 * (used + sizeof(T)));
-        new (storage_.get() + used) T(triangle);
+    // Room for one more record at the end, for the caller to write.
+    std::byte* push() {
+        const std::size_t used = std::size_t(count_) * record_bytes_;
+        if (used + record_bytes_ > capacity_) reserve(2 * (used + record_bytes_));
         ++count_;
+        return storage_.get() + used;
     }
-    template <class T>
-    const T* triangles() const {
-        return std::launder(reinterpret_cast<const T*>(storage_.get()));
+    const std::byte* record(std::uint32_t i) const {
+        return storage_.get() + std::size_t(i) * record_bytes_;
     }
     std::uint32_t size() const { return count_; }
     std::size_t bytes() const { return capacity_ + bins.bytes(); }
 
-    TileBins bins; // per tile: indices into triangles()
+    TileBins bins; // per tile: indices of records
     DrawStats stats;
 
 private:
-    // Keeps the triangles already there (trivially copyable: their bytes are the triangles).
+    // Keeps the records already there.
     void reserve(std::size_t bytes) {
         if (bytes <= capacity_) return;
         std::unique_ptr<std::byte[]> larger(new std::byte[bytes]);
@@ -72,6 +70,7 @@ private:
 
     std::unique_ptr<std::byte[]> storage_;
     std::size_t capacity_ = 0;
+    std::size_t record_bytes_ = 0;
     std::uint32_t count_ = 0;
 };
 

@@ -21,6 +21,7 @@
 #include <cstdint>
 
 #include "brougham/raster/detail/frame_arena.hpp"
+#include "brougham/raster/detail/packed_triangle.hpp"
 #include "brougham/raster/detail/tile_raster.hpp"
 #include "brougham/raster/draw_call.hpp"
 #include "brougham/raster/shader.hpp"
@@ -33,73 +34,79 @@ enum class SpanTier { baseline, avx2, avx512 };
 // The tier of the SIMD target in use (defined in simd_target.cpp).
 SpanTier span_tier_in_use();
 
-// The triangles binned into one tile, in bin order.
-template <int N>
+// The triangles of one range binned into one tile, in bin order.
 struct BinnedTriangles {
-    const SetupTriangle<N>* triangles;
+    const RangeRecord* range;
+    const PackedLayout* layout;
     const std::uint32_t* first;
     const std::uint32_t* last;
 };
 
+// Each loop unpacks every binned triangle over one set-up triangle whose unread planes stay
+// zero (raster/detail/packed_triangle.hpp).
 template <int W, Shader S, int N>
-void rasterize_binned(const S& shader, const DrawSettings& settings, const BinnedTriangles<N>& bin,
+void rasterize_binned(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
                       TileTask& task) {
-    for (const std::uint32_t* t = bin.first; t != bin.last; ++t)
-        rasterize_in_tile<W>(shader, bin.triangles[*t], task.rect, settings, task.target,
-                             task.fragments);
+    SetupTriangle<N> tri{};
+    for (const std::uint32_t* t = bin.first; t != bin.last; ++t) {
+        unpack(bin.range->record(*t), *bin.layout, tri);
+        rasterize_in_tile<W>(shader, tri, task.rect, settings, task.target, task.fragments);
+    }
 }
 
 // Deferred shading's second pass: each triangle takes the id task.next_id++, as in the first.
 template <int W, Shader S, int N>
-void shade_won_binned(const S& shader, const DrawSettings& settings, const BinnedTriangles<N>& bin,
+void shade_won_binned(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
                       TileTask& task) {
-    for (const std::uint32_t* t = bin.first; t != bin.last; ++t)
-        shade_won_in_tile_1x<W>(shader, bin.triangles[*t], task.won->of(task.next_id++), settings,
-                                task.target);
+    SetupTriangle<N> tri{};
+    for (const std::uint32_t* t = bin.first; t != bin.last; ++t) {
+        unpack(bin.range->record(*t), *bin.layout, tri);
+        shade_won_in_tile_1x<W>(shader, tri, task.won->of(task.next_id++), settings, task.target);
+    }
 }
 
 template <Shader S, int N>
 struct TileLoops {
-    using Loop = void (*)(const S&, const DrawSettings&, const BinnedTriangles<N>&, TileTask&);
+    using Loop = void (*)(const S&, const DrawSettings&, const BinnedTriangles&, TileTask&);
     Loop rasterize;
     Loop shade_won;
 };
 
 template <Shader S, int N>
 [[gnu::flatten]] void rasterize_binned_baseline(const S& shader, const DrawSettings& settings,
-                                                const BinnedTriangles<N>& bin, TileTask& task) {
-    rasterize_binned<4>(shader, settings, bin, task);
+                                                const BinnedTriangles& bin, TileTask& task) {
+    rasterize_binned<4, S, N>(shader, settings, bin, task);
 }
 template <Shader S, int N>
 [[gnu::flatten]] void shade_won_binned_baseline(const S& shader, const DrawSettings& settings,
-                                                const BinnedTriangles<N>& bin, TileTask& task) {
-    shade_won_binned<4>(shader, settings, bin, task);
+                                                const BinnedTriangles& bin, TileTask& task) {
+    shade_won_binned<4, S, N>(shader, settings, bin, task);
 }
 
 #if defined(__x86_64__)
 template <Shader S, int N>
 [[gnu::target("avx2"), gnu::flatten]] void
-rasterize_binned_avx2(const S& shader, const DrawSettings& settings, const BinnedTriangles<N>& bin,
+rasterize_binned_avx2(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
                       TileTask& task) {
-    rasterize_binned<8>(shader, settings, bin, task);
+    rasterize_binned<8, S, N>(shader, settings, bin, task);
 }
 template <Shader S, int N>
 [[gnu::target("avx2"), gnu::flatten]] void
-shade_won_binned_avx2(const S& shader, const DrawSettings& settings, const BinnedTriangles<N>& bin,
+shade_won_binned_avx2(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
                       TileTask& task) {
-    shade_won_binned<8>(shader, settings, bin, task);
+    shade_won_binned<8, S, N>(shader, settings, bin, task);
 }
 template <Shader S, int N>
 [[gnu::target("avx2,avx512f,avx512vl,avx512bw,avx512dq"), gnu::flatten]] void
-rasterize_binned_avx512(const S& shader, const DrawSettings& settings,
-                        const BinnedTriangles<N>& bin, TileTask& task) {
-    rasterize_binned<8>(shader, settings, bin, task);
+rasterize_binned_avx512(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
+                        TileTask& task) {
+    rasterize_binned<8, S, N>(shader, settings, bin, task);
 }
 template <Shader S, int N>
 [[gnu::target("avx2,avx512f,avx512vl,avx512bw,avx512dq"), gnu::flatten]] void
-shade_won_binned_avx512(const S& shader, const DrawSettings& settings,
-                        const BinnedTriangles<N>& bin, TileTask& task) {
-    shade_won_binned<8>(shader, settings, bin, task);
+shade_won_binned_avx512(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
+                        TileTask& task) {
+    shade_won_binned<8, S, N>(shader, settings, bin, task);
 }
 #endif
 
