@@ -32,7 +32,7 @@ target_compile_features(brougham_core PUBLIC cxx_std_20)
 # (which nothing here enables), so a lane loop can vectorize a sqrt. -Wno-psabi: the 8-lane
 # FloatLanes (raster/float_lanes.hpp) are AVX-sized vectors, which GCC notes would be passed
 # differently by a function compiled for the baseline; every function taking one is inline,
-# inlined into the span code compiled for AVX (raster/detail/span_targets.hpp), so none is.
+# inlined into the span code compiled for AVX (raster/detail/tier_loops.hpp), so none is.
 target_compile_options(brougham_core PUBLIC -ffp-contract=off -fno-math-errno -fno-trapping-math
                                             -Wno-psabi)
 target_link_libraries(brougham_core

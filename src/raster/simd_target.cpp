@@ -6,7 +6,7 @@
 
 #include <hwy/targets.h>
 
-#include "brougham/raster/detail/span_targets.hpp"
+#include "brougham/raster/detail/tier_loops.hpp"
 
 namespace brougham::raster {
 namespace {

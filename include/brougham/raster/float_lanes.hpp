@@ -14,7 +14,7 @@
 //
 // The instruction set is the caller's: these are inline functions, compiled into whatever
 // calls them, so the span code the tiled rasterizer compiles per SIMD target
-// (raster/detail/span_targets.hpp) uses that target's instructions.
+// (raster/detail/tier_loops.hpp) uses that target's instructions.
 
 #include <cstdint>
 #include <cstring>

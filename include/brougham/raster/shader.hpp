@@ -107,7 +107,7 @@ struct FragmentFactory {
 // W adjacent fragments of one triangle on one pixel row (1×), for shaders that also come in a
 // span form (see SpanShader). Component k of lane i is varyings[k][i]; only the lanes whose
 // bit is set in `lanes` are shaded. W is one SIMD register of the instruction set the tiled
-// rasterizer's span code runs at (raster/detail/span_targets.hpp): 4 lanes (SSE) on the
+// rasterizer's span code runs at (raster/detail/tier_loops.hpp): 4 lanes (SSE) on the
 // x86-64 baseline, 8 (AVX) with AVX2 or AVX-512. Wider spans would waste more lanes on the
 // small triangles of real meshes: 8 is a coverage block's row.
 template <class V, int W>

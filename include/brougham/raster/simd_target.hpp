@@ -2,7 +2,7 @@
 // The SIMD instruction set brougham's dispatched kernels run at (raster/detail/
 // tile_kernels.hpp, and the resolve's sRGB encode, src/image/srgb_encode_kernel.cpp: Highway's
 // choice is process-wide), and with it the tier of the tile loops that shade spans
-// (raster/detail/span_targets.hpp, fixed per draw when the draw is recorded). Each kernel is
+// (raster/detail/tier_loops.hpp, fixed per draw when the draw is recorded). Each kernel is
 // compiled once per target by Google Highway, in one binary built for the x86-64 baseline, and the
 // best target the CPU has is chosen at run time. Every target gives the same bits: the kernels use
 // only lane operations that IEEE 754 defines exactly (no FMA, no approximate reciprocal, no

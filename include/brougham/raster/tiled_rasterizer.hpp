@@ -52,7 +52,7 @@
 #include "brougham/core/stopwatch.hpp"
 #include "brougham/raster/detail/frame_arena.hpp"
 #include "brougham/raster/detail/packed_triangle.hpp"
-#include "brougham/raster/detail/span_targets.hpp"
+#include "brougham/raster/detail/tier_loops.hpp"
 #include "brougham/raster/detail/tile_grid.hpp"
 #include "brougham/raster/detail/tile_raster.hpp"
 #include "brougham/raster/detail/tile_samples.hpp"
@@ -65,18 +65,19 @@
 
 namespace brougham::raster {
 
-// A draw as the frame records it: the shader and settings, and its tile loops, those that
-// shade compiled for the instruction-set tier in use when it is recorded
-// (raster/detail/span_targets.hpp).
+// A draw as the frame records it: the shader and settings, the layout of its packed triangles,
+// and its loops compiled for the instruction-set tier in use when it is recorded
+// (raster/detail/tier_loops.hpp).
 template <Shader S, int N>
 class DrawRecord final : public RecordedDraw {
 public:
-    DrawRecord(const S& shader, const DrawSettings& settings, const detail::PackedLayout& layout)
+    DrawRecord(const S& shader, const DrawSettings& settings, const detail::PackedLayout& layout,
+               const detail::TierLoops<S, N>& loops)
         : RecordedDraw(may_discard(shader))
         , shader_(shader)
         , settings_(settings)
         , layout_(layout)
-        , loops_(detail::tile_loops_for<S, N>(detail::span_tier_in_use())) {}
+        , loops_(loops) {}
 
     void rasterize(const RangeRecord& range, int tile, TileTask& task) const override {
         loops_.rasterize(shader_, settings_, binned(range, tile), task);
@@ -101,7 +102,7 @@ private:
     S shader_;
     DrawSettings settings_;
     detail::PackedLayout layout_;
-    detail::TileLoops<S, N> loops_;
+    detail::TierLoops<S, N> loops_;
 };
 
 class TiledRasterizer {
@@ -193,6 +194,8 @@ private:
             (draw_last - draw_first + triangles_per_range - 1) / triangles_per_range;
         const VaryingMask fit = varyings_read_by(shader);
         const detail::PackedLayout layout = detail::PackedLayout::of(fit, N);
+        const detail::TierLoops<S, N> loops =
+            detail::tier_loops_for<S, N>(detail::span_tier_in_use());
         const RecordedDraw* record = nullptr; // made again after a pass, which frees it
         for (std::size_t batch = 0; batch < range_count; batch += ranges_per_batch) {
             const std::size_t batch_ranges = std::min(ranges_per_batch, range_count - batch);
@@ -202,28 +205,17 @@ private:
                 record = nullptr;
                 timer.lap_ms();
             }
-            if (!record) record = &frame_arena_.make<DrawRecord<S, N>>(shader, settings, layout);
+            if (!record)
+                record = &frame_arena_.make<DrawRecord<S, N>>(shader, settings, layout, loops);
             std::array<RangeRecord*, ranges_per_batch> ranges{};
             for (std::size_t r = 0; r < batch_ranges; ++r) ranges[r] = &frame_arena_.next_range();
             tbb::parallel_for(std::size_t(0), batch_ranges, [&](std::size_t r) {
                 const IeeeFloatScope ieee;
-                RangeRecord& range = *ranges[r];
                 const std::size_t first = draw_first + (batch + r) * triangles_per_range;
                 const std::size_t last = std::min(draw_last, first + triangles_per_range);
-                // Room for every triangle up front: growing by doubling would copy them again.
-                // (A clipped triangle may fan into several; that rare case grows.)
-                range.start(layout.bytes, last - first);
-                const auto keep = [&](const SetupTriangle<N>& tri) {
-                    detail::pack(tri, layout, range.push());
-                };
-                if (shade_in_assembly)
-                    run_primitive_stage_of<N>(
-                        [&](std::uint32_t i) { return shade_vertex(shader, mesh, i); },
-                        mesh.indices.data(), first, last, viewport, settings, fit, range.stats,
-                        keep);
-                else
-                    run_primitive_stage(vertices.data(), mesh.indices.data(), first, last, viewport,
-                                        settings, fit, range.stats, keep);
+                loops.set_up({shader, mesh, shade_in_assembly ? nullptr : vertices.data(), first,
+                              last, viewport, settings, fit, layout},
+                             *ranges[r]);
             });
             for (std::size_t r = 0; r < batch_ranges; ++r) stats += ranges[r]->stats;
             stats.ms_clip_setup += timer.lap_ms();

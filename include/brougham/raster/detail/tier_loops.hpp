@@ -1,8 +1,12 @@
 #pragma once
-// A draw's two tile loops that shade (every binned triangle of a tile, tile_raster.hpp's
-// rasterize_in_tile; and deferred shading's second pass, shade_won_in_tile_1x), compiled once
-// per instruction-set tier, the tier chosen at run time with the SIMD target in use
-// (raster/simd_target.hpp: BROUGHAM_SIMD forces it):
+// A draw's loops that run at the CPU's width, compiled once per instruction-set tier, the tier
+// chosen at run time with the SIMD target in use (raster/simd_target.hpp: BROUGHAM_SIMD
+// forces it):
+//   set_up      one primitive-stage range: its triangles assembled (their vertices shaded
+//               there when the mesh's vertices each serve one triangle), clipped, set up and
+//               packed into the range's record (primitive_stage.hpp, packed_triangle.hpp);
+//   rasterize   every binned triangle of a tile (tile_raster.hpp's rasterize_in_tile);
+//   shade_won   deferred shading's second pass over them (shade_won_in_tile_1x).
 //
 //   tier       SIMD targets               span width (raster/shader.hpp)
 //   baseline   scalar, ssse3, sse4        4 lanes: SSE2, the x86-64 baseline
@@ -10,22 +14,29 @@
 //   avx512     avx512 and better          8 lanes, AVX-512 (VL: 32 registers, masked forms)
 //
 // Each tier's loop is a function template of its own name with GCC's `target` attribute and
-// `flatten`: everything it calls is inlined into it — the tile raster, the pixel stage and the
-// shader's `fragment` and `fragment_span`, a program's own shaders as much as the built-in
-// ones — and compiled there with that tier's instructions. Nothing else is: a function that
-// stays out of line (a kernel of tile_kernels.hpp, a library call) is the baseline's, so no
-// code a baseline CPU runs holds a wider instruction, and no two tiers share a symbol the
-// linker could mix up. FloatLanes computes lane-wise IEEE operations only, so every tier
-// gives the same bits (TiledRasterizerIdentity.EverySimdTargetGivesTheReferenceBits).
+// `flatten`: everything it calls is inlined into it — set-up, the tile raster, the pixel stage
+// and the shader's `vertex`, `fragment` and `fragment_span`, a program's own shaders as much as
+// the built-in ones — and compiled there with that tier's instructions (set-up's plane fits,
+// for one, become 8 doubles wide at AVX-512). Nothing else is: a function that stays out of
+// line (a kernel of tile_kernels.hpp, a library call) is the baseline's, so no code a baseline
+// CPU runs holds a wider instruction, and no two tiers share a symbol the linker could mix up.
+// Compilers contract nothing (-ffp-contract=off) and FloatLanes computes lane-wise IEEE
+// operations only, so every tier gives the same bits
+// (TiledRasterizerIdentity.EverySimdTargetGivesTheReferenceBits).
 
+#include <cstddef>
 #include <cstdint>
 
+#include "brougham/assets/mesh.hpp"
+#include "brougham/raster/clip_vertex.hpp"
 #include "brougham/raster/detail/frame_arena.hpp"
 #include "brougham/raster/detail/packed_triangle.hpp"
 #include "brougham/raster/detail/tile_raster.hpp"
 #include "brougham/raster/draw_call.hpp"
+#include "brougham/raster/primitive_stage.hpp"
 #include "brougham/raster/shader.hpp"
 #include "brougham/raster/triangle_setup.hpp"
+#include "brougham/raster/vertex_stage.hpp"
 
 namespace brougham::raster::detail {
 
@@ -33,6 +44,37 @@ enum class SpanTier { baseline, avx2, avx512 };
 
 // The tier of the SIMD target in use (defined in simd_target.cpp).
 SpanTier span_tier_in_use();
+
+// One primitive-stage range of a draw: triangles [first, last) of the mesh, their clip
+// vertices from `vertices` (the vertex stage's output) or, when that is null, shaded as they
+// are assembled.
+template <Shader S, int N>
+struct RangeSetUp {
+    const S& shader;
+    const Mesh& mesh;
+    const ClipVertex<N>* vertices;
+    std::size_t first, last;
+    Viewport viewport;
+    const DrawSettings& settings;
+    VaryingMask fit;
+    const PackedLayout& layout;
+};
+
+template <Shader S, int N>
+void set_up_range(const RangeSetUp<S, N>& job, RangeRecord& range) {
+    // Room for every triangle up front: growing by doubling would copy them again. (A clipped
+    // triangle may fan into several; that rare case grows.)
+    range.start(job.layout.bytes, job.last - job.first);
+    const auto keep = [&](const SetupTriangle<N>& tri) { pack(tri, job.layout, range.push()); };
+    if (job.vertices)
+        run_primitive_stage(job.vertices, job.mesh.indices.data(), job.first, job.last,
+                            job.viewport, job.settings, job.fit, range.stats, keep);
+    else
+        run_primitive_stage_of<N>(
+            [&](std::uint32_t i) { return shade_vertex(job.shader, job.mesh, i); },
+            job.mesh.indices.data(), job.first, job.last, job.viewport, job.settings, job.fit,
+            range.stats, keep);
+}
 
 // The triangles of one range binned into one tile, in bin order.
 struct BinnedTriangles {
@@ -66,11 +108,18 @@ void shade_won_binned(const S& shader, const DrawSettings& settings, const Binne
 }
 
 template <Shader S, int N>
-struct TileLoops {
+struct TierLoops {
+    using SetUp = void (*)(const RangeSetUp<S, N>&, RangeRecord&);
     using Loop = void (*)(const S&, const DrawSettings&, const BinnedTriangles&, TileTask&);
+    SetUp set_up;
     Loop rasterize;
     Loop shade_won;
 };
+
+template <Shader S, int N>
+[[gnu::flatten]] void set_up_range_baseline(const RangeSetUp<S, N>& job, RangeRecord& range) {
+    set_up_range(job, range);
+}
 
 template <Shader S, int N>
 [[gnu::flatten]] void rasterize_binned_baseline(const S& shader, const DrawSettings& settings,
@@ -85,6 +134,11 @@ template <Shader S, int N>
 
 #if defined(__x86_64__)
 template <Shader S, int N>
+[[gnu::target("avx2"), gnu::flatten]] void set_up_range_avx2(const RangeSetUp<S, N>& job,
+                                                             RangeRecord& range) {
+    set_up_range(job, range);
+}
+template <Shader S, int N>
 [[gnu::target("avx2"), gnu::flatten]] void
 rasterize_binned_avx2(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
                       TileTask& task) {
@@ -95,6 +149,11 @@ template <Shader S, int N>
 shade_won_binned_avx2(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
                       TileTask& task) {
     shade_won_binned<8, S, N>(shader, settings, bin, task);
+}
+template <Shader S, int N>
+[[gnu::target("avx2,avx512f,avx512vl,avx512bw,avx512dq"), gnu::flatten]] void
+set_up_range_avx512(const RangeSetUp<S, N>& job, RangeRecord& range) {
+    set_up_range(job, range);
 }
 template <Shader S, int N>
 [[gnu::target("avx2,avx512f,avx512vl,avx512bw,avx512dq"), gnu::flatten]] void
@@ -112,19 +171,21 @@ shade_won_binned_avx512(const S& shader, const DrawSettings& settings, const Bin
 
 // The loops of `tier` (on other architectures than x86-64, the baseline's for every tier).
 template <Shader S, int N>
-TileLoops<S, N> tile_loops_for(SpanTier tier) {
+TierLoops<S, N> tier_loops_for(SpanTier tier) {
 #if defined(__x86_64__)
     switch (tier) {
     case SpanTier::avx512:
-        return {rasterize_binned_avx512<S, N>, shade_won_binned_avx512<S, N>};
+        return {set_up_range_avx512<S, N>, rasterize_binned_avx512<S, N>,
+                shade_won_binned_avx512<S, N>};
     case SpanTier::avx2:
-        return {rasterize_binned_avx2<S, N>, shade_won_binned_avx2<S, N>};
+        return {set_up_range_avx2<S, N>, rasterize_binned_avx2<S, N>, shade_won_binned_avx2<S, N>};
     case SpanTier::baseline:
         break;
     }
 #endif
     (void)tier;
-    return {rasterize_binned_baseline<S, N>, shade_won_binned_baseline<S, N>};
+    return {set_up_range_baseline<S, N>, rasterize_binned_baseline<S, N>,
+            shade_won_binned_baseline<S, N>};
 }
 
 } // namespace brougham::raster::detail
