@@ -11,6 +11,7 @@
 
 #include "brougham/raster/detail/packed_triangle.hpp"
 #include "brougham/raster/triangle_setup.hpp"
+#include "brougham/shading/lambert_shader.hpp"
 
 namespace brougham::raster::detail {
 namespace {
@@ -70,11 +71,15 @@ TEST(PackedTriangle, UnpackGivesBackTheSetUpTriangleBitForBit) {
 }
 
 TEST(PackedTriangle, HoldsOnlyThePlanesTheShaderReads) {
-    // Lambert lit by directional lights reads the normal: 3 of its 11 components.
-    EXPECT_EQ(PackedLayout::of(0b111, N).bytes, 96u);
+    // Lambert without a texture and point lights reads the normal and the vertex colour: 6 of
+    // its 11 components.
+    const VaryingMask lambert = brougham::LambertShader{}.varyings_read();
+    static_assert(varying_count<brougham::LambertShader::Varyings> == N);
+    EXPECT_EQ(PackedLayout::of(lambert, N).read_count, 6);
+    EXPECT_EQ(PackedLayout::of(lambert, N).bytes, 132u);
     EXPECT_EQ(PackedLayout::of(0, N).bytes, sizeof(PackedHead));
     EXPECT_EQ(PackedLayout::of((1u << N) - 1, N).bytes, sizeof(PackedHead) + N * sizeof(Plane));
-    EXPECT_LT(PackedLayout::of(0b111, N).bytes, sizeof(SetupTriangle<N>) / 3);
+    EXPECT_EQ(sizeof(SetupTriangle<N>), 344u);
 }
 
 TEST(PackedTriangle, BoxFillIsTheTrianglesShareOfItsBox) {

@@ -11,7 +11,8 @@
 //   planes    depth, 1/w, then the planes of the varying components the shader reads
 //             (varyings_read_by in raster/shader.hpp), in component order; every other
 //             component's plane is the zero plane, which needs no bytes
-// A Lambert triangle at N = 11 packs into 96 bytes, against 344 for the SetupTriangle.
+// A triangle of the built-in Lambert without a texture or point lights (6 of its 11 components
+// read) packs into 132 bytes, against 344 for the SetupTriangle.
 // Every record of a draw has the same size (PackedLayout::bytes). unpack rebuilds the set-up
 // triangle field for field — the edges by the very EdgeFunction::from calls of set-up — into a
 // SetupTriangle whose unread planes are already zero, writing only the read ones: a tile's loop
