@@ -1,7 +1,7 @@
 #pragma once
 // The SIMD instruction set brougham's dispatched kernels run at (raster/detail/
 // tile_kernels.hpp, and the resolve's sRGB encode, src/image/srgb_encode_kernel.cpp: Highway's
-// choice is process-wide), and with it the tier of the tile loops that shade spans
+// choice is process-wide), and with it the tier of a draw's vertex, set-up and tile loops
 // (raster/detail/tier_loops.hpp, fixed per draw when the draw is recorded). Each kernel is
 // compiled once per target by Google Highway, in one binary built for the x86-64 baseline, and the
 // best target the CPU has is chosen at run time. Every target gives the same bits: the kernels use

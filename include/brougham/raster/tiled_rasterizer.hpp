@@ -168,6 +168,8 @@ private:
     template <Shader S, int N>
     void record(const Mesh& mesh, const S& shader, const DrawSettings& settings, DrawStats& stats) {
         Stopwatch timer;
+        const detail::TierLoops<S, N> loops =
+            detail::tier_loops_for<S, N>(detail::span_tier_in_use());
         // A mesh whose vertices each serve one triangle has them shaded as the primitive stage
         // assembles its triangles; any other runs the vertex stage first, once per vertex.
         const bool shade_in_assembly = vertices_in_index_order(mesh);
@@ -181,7 +183,7 @@ private:
                     const IeeeFloatScope ieee;
                     const std::size_t begin = chunk * vertices_per_chunk;
                     const std::size_t end = std::min(vertex_count, begin + vertices_per_chunk);
-                    run_vertex_stage(shader, mesh, begin, end, vertices.data());
+                    loops.shade_vertices(shader, mesh, begin, end, vertices.data());
                 });
         }
         stats.ms_vertex += timer.lap_ms();
@@ -194,8 +196,6 @@ private:
             (draw_last - draw_first + triangles_per_range - 1) / triangles_per_range;
         const VaryingMask fit = varyings_read_by(shader);
         const detail::PackedLayout layout = detail::PackedLayout::of(fit, N);
-        const detail::TierLoops<S, N> loops =
-            detail::tier_loops_for<S, N>(detail::span_tier_in_use());
         const RecordedDraw* record = nullptr; // made again after a pass, which frees it
         for (std::size_t batch = 0; batch < range_count; batch += ranges_per_batch) {
             const std::size_t batch_ranges = std::min(ranges_per_batch, range_count - batch);

@@ -20,11 +20,11 @@
 // loop as for any built-in shader, so nothing is erased per fragment or per triangle.
 //
 // The width it runs at: a registered shader reaches the same dispatch as the built-in ones.
-// Its `fragment` (and `fragment_span`, if it has one) is inlined into the tiled rasterizer's tile
-// loops, which are compiled once per instruction-set tier and chosen at run time with the SIMD
-// target in use (raster/detail/tier_loops.hpp): spans of 4 lanes on the x86-64 baseline, 8 with
-// AVX2 or AVX-512. A function it calls out of line (a library, its own .cpp) runs as that was
-// compiled: for the baseline, in a build without -march.
+// Its `vertex`, `fragment` (and `fragment_span`, if it has one) are inlined into the tiled
+// rasterizer's loops (vertex stage, set-up, tiles), which are compiled once per instruction-set
+// tier and chosen at run time with the SIMD target in use (raster/detail/tier_loops.hpp): spans
+// of 4 lanes on the x86-64 baseline, 8 with AVX2 or AVX-512. A function it calls out of line (a
+// library, its own .cpp) runs as that was compiled: for the baseline, in a build without -march.
 
 #include <concepts>
 #include <functional>

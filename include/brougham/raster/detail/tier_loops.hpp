@@ -2,6 +2,7 @@
 // A draw's loops that run at the CPU's width, compiled once per instruction-set tier, the tier
 // chosen at run time with the SIMD target in use (raster/simd_target.hpp: BROUGHAM_SIMD
 // forces it):
+//   shade_vertices  one chunk of the vertex stage (vertex_stage.hpp);
 //   set_up      one primitive-stage range: its triangles assembled (their vertices shaded
 //               there when the mesh's vertices each serve one triangle), clipped, set up and
 //               packed into the range's record (primitive_stage.hpp, packed_triangle.hpp);
@@ -109,13 +110,20 @@ void shade_won_binned(const S& shader, const DrawSettings& settings, const Binne
 
 template <Shader S, int N>
 struct TierLoops {
+    using ShadeVertices = void (*)(const S&, const Mesh&, std::size_t, std::size_t, ClipVertex<N>*);
     using SetUp = void (*)(const RangeSetUp<S, N>&, RangeRecord&);
     using Loop = void (*)(const S&, const DrawSettings&, const BinnedTriangles&, TileTask&);
+    ShadeVertices shade_vertices;
     SetUp set_up;
     Loop rasterize;
     Loop shade_won;
 };
 
+template <Shader S, int N>
+[[gnu::flatten]] void shade_vertices_baseline(const S& shader, const Mesh& mesh, std::size_t begin,
+                                              std::size_t end, ClipVertex<N>* out) {
+    run_vertex_stage(shader, mesh, begin, end, out);
+}
 template <Shader S, int N>
 [[gnu::flatten]] void set_up_range_baseline(const RangeSetUp<S, N>& job, RangeRecord& range) {
     set_up_range(job, range);
@@ -134,6 +142,12 @@ template <Shader S, int N>
 
 #if defined(__x86_64__)
 template <Shader S, int N>
+[[gnu::target("avx2"), gnu::flatten]] void shade_vertices_avx2(const S& shader, const Mesh& mesh,
+                                                               std::size_t begin, std::size_t end,
+                                                               ClipVertex<N>* out) {
+    run_vertex_stage(shader, mesh, begin, end, out);
+}
+template <Shader S, int N>
 [[gnu::target("avx2"), gnu::flatten]] void set_up_range_avx2(const RangeSetUp<S, N>& job,
                                                              RangeRecord& range) {
     set_up_range(job, range);
@@ -149,6 +163,12 @@ template <Shader S, int N>
 shade_won_binned_avx2(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
                       TileTask& task) {
     shade_won_binned<8, S, N>(shader, settings, bin, task);
+}
+template <Shader S, int N>
+[[gnu::target("avx2,avx512f,avx512vl,avx512bw,avx512dq"), gnu::flatten]] void
+shade_vertices_avx512(const S& shader, const Mesh& mesh, std::size_t begin, std::size_t end,
+                      ClipVertex<N>* out) {
+    run_vertex_stage(shader, mesh, begin, end, out);
 }
 template <Shader S, int N>
 [[gnu::target("avx2,avx512f,avx512vl,avx512bw,avx512dq"), gnu::flatten]] void
@@ -175,17 +195,18 @@ TierLoops<S, N> tier_loops_for(SpanTier tier) {
 #if defined(__x86_64__)
     switch (tier) {
     case SpanTier::avx512:
-        return {set_up_range_avx512<S, N>, rasterize_binned_avx512<S, N>,
-                shade_won_binned_avx512<S, N>};
+        return {shade_vertices_avx512<S, N>, set_up_range_avx512<S, N>,
+                rasterize_binned_avx512<S, N>, shade_won_binned_avx512<S, N>};
     case SpanTier::avx2:
-        return {set_up_range_avx2<S, N>, rasterize_binned_avx2<S, N>, shade_won_binned_avx2<S, N>};
+        return {shade_vertices_avx2<S, N>, set_up_range_avx2<S, N>, rasterize_binned_avx2<S, N>,
+                shade_won_binned_avx2<S, N>};
     case SpanTier::baseline:
         break;
     }
 #endif
     (void)tier;
-    return {set_up_range_baseline<S, N>, rasterize_binned_baseline<S, N>,
-            shade_won_binned_baseline<S, N>};
+    return {shade_vertices_baseline<S, N>, set_up_range_baseline<S, N>,
+            rasterize_binned_baseline<S, N>, shade_won_binned_baseline<S, N>};
 }
 
 } // namespace brougham::raster::detail
