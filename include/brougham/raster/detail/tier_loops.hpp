@@ -3,22 +3,23 @@
 // chosen at run time with the SIMD target in use (raster/simd_target.hpp: BROUGHAM_SIMD
 // forces it):
 //   shade_vertices  one chunk of the vertex stage (vertex_stage.hpp);
-//   set_up      one primitive-stage range: its triangles assembled (their vertices shaded
-//               there when the mesh's vertices each serve one triangle), clipped, set up and
-//               packed into the range's record (primitive_stage.hpp, packed_triangle.hpp);
-//   rasterize   every binned triangle of a tile (tile_raster.hpp's rasterize_in_tile);
-//   shade_won   deferred shading's second pass over them (shade_won_in_tile_1x).
+//   set_up          one primitive-stage range: its triangles assembled (their vertices shaded
+//                   there when the mesh's vertices each serve one triangle), clipped, set up
+//                   and packed into the range's record (primitive_stage.hpp,
+//                   packed_triangle.hpp);
+//   rasterize       every binned triangle of a tile (tile_raster.hpp's rasterize_in_tile);
+//   shade_won       deferred shading's second pass over them (shade_won_in_tile_1x).
 //
 //   tier       SIMD targets               span width (raster/shader.hpp)
 //   baseline   scalar, ssse3, sse4        4 lanes: SSE2, the x86-64 baseline
 //   avx2       avx2                       8 lanes, AVX2
 //   avx512     avx512 and better          8 lanes, AVX-512 (VL: 32 registers, masked forms)
 //
-// Each tier's loop is a function template of its own name with GCC's `target` attribute and
-// `flatten`: everything it calls is inlined into it — set-up, the tile raster, the pixel stage
-// and the shader's `vertex`, `fragment` and `fragment_span`, a program's own shaders as much as
-// the built-in ones — and compiled there with that tier's instructions (set-up's plane fits,
-// for one, become 8 doubles wide at AVX-512). Nothing else is: a function that stays out of
+// Each tier's loop is a function of its own name (AtTier below) with GCC's `target` attribute
+// and `flatten`: everything it calls is inlined into it — set-up, the tile raster, the pixel
+// stage and the shader's `vertex`, `fragment` and `fragment_span`, a program's own shaders as
+// much as the built-in ones — and compiled there with that tier's instructions (set-up's plane
+// fits, for one, become 8 doubles wide at AVX-512). Nothing else is: a function that stays out of
 // line (a kernel of tile_kernels.hpp, a library call) is the baseline's, so no code a baseline
 // CPU runs holds a wider instruction, and no two tiers share a symbol the linker could mix up.
 // Compilers contract nothing (-ffp-contract=off) and FloatLanes computes lane-wise IEEE
@@ -119,75 +120,24 @@ struct TierLoops {
     Loop shade_won;
 };
 
-template <Shader S, int N>
-[[gnu::flatten]] void shade_vertices_baseline(const S& shader, const Mesh& mesh, std::size_t begin,
-                                              std::size_t end, ClipVertex<N>* out) {
-    run_vertex_stage(shader, mesh, begin, end, out);
-}
-template <Shader S, int N>
-[[gnu::flatten]] void set_up_range_baseline(const RangeSetUp<S, N>& job, RangeRecord& range) {
-    set_up_range(job, range);
-}
-
-template <Shader S, int N>
-[[gnu::flatten]] void rasterize_binned_baseline(const S& shader, const DrawSettings& settings,
-                                                const BinnedTriangles& bin, TileTask& task) {
-    rasterize_binned<4, S, N>(shader, settings, bin, task);
-}
-template <Shader S, int N>
-[[gnu::flatten]] void shade_won_binned_baseline(const S& shader, const DrawSettings& settings,
-                                                const BinnedTriangles& bin, TileTask& task) {
-    shade_won_binned<4, S, N>(shader, settings, bin, task);
-}
-
+// `Loop` compiled as a function of each tier's own name with that tier's instructions, and
+// everything it calls inlined into it. A function attribute cannot be a template argument, so
+// each tier is one member here, and the loop is the template argument.
+template <auto Loop, class = decltype(Loop)>
+struct AtTier;
+template <auto Loop, class... Args>
+struct AtTier<Loop, void (*)(Args...)> {
+    [[gnu::flatten]] static void baseline(Args... args) { Loop(args...); }
 #if defined(__x86_64__)
-template <Shader S, int N>
-[[gnu::target("avx2"), gnu::flatten]] void shade_vertices_avx2(const S& shader, const Mesh& mesh,
-                                                               std::size_t begin, std::size_t end,
-                                                               ClipVertex<N>* out) {
-    run_vertex_stage(shader, mesh, begin, end, out);
-}
-template <Shader S, int N>
-[[gnu::target("avx2"), gnu::flatten]] void set_up_range_avx2(const RangeSetUp<S, N>& job,
-                                                             RangeRecord& range) {
-    set_up_range(job, range);
-}
-template <Shader S, int N>
-[[gnu::target("avx2"), gnu::flatten]] void
-rasterize_binned_avx2(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
-                      TileTask& task) {
-    rasterize_binned<8, S, N>(shader, settings, bin, task);
-}
-template <Shader S, int N>
-[[gnu::target("avx2"), gnu::flatten]] void
-shade_won_binned_avx2(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
-                      TileTask& task) {
-    shade_won_binned<8, S, N>(shader, settings, bin, task);
-}
-template <Shader S, int N>
-[[gnu::target("avx2,avx512f,avx512vl,avx512bw,avx512dq"), gnu::flatten]] void
-shade_vertices_avx512(const S& shader, const Mesh& mesh, std::size_t begin, std::size_t end,
-                      ClipVertex<N>* out) {
-    run_vertex_stage(shader, mesh, begin, end, out);
-}
-template <Shader S, int N>
-[[gnu::target("avx2,avx512f,avx512vl,avx512bw,avx512dq"), gnu::flatten]] void
-set_up_range_avx512(const RangeSetUp<S, N>& job, RangeRecord& range) {
-    set_up_range(job, range);
-}
-template <Shader S, int N>
-[[gnu::target("avx2,avx512f,avx512vl,avx512bw,avx512dq"), gnu::flatten]] void
-rasterize_binned_avx512(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
-                        TileTask& task) {
-    rasterize_binned<8, S, N>(shader, settings, bin, task);
-}
-template <Shader S, int N>
-[[gnu::target("avx2,avx512f,avx512vl,avx512bw,avx512dq"), gnu::flatten]] void
-shade_won_binned_avx512(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
-                        TileTask& task) {
-    shade_won_binned<8, S, N>(shader, settings, bin, task);
-}
+    [[gnu::target("avx2"), gnu::flatten]] static void avx2(Args... args) {
+        Loop(args...);
+    }
+    [[gnu::target("avx2,avx512f,avx512vl,avx512bw,avx512dq"), gnu::flatten]] static void
+    avx512(Args... args) {
+        Loop(args...);
+    }
 #endif
+};
 
 // The loops of `tier` (on other architectures than x86-64, the baseline's for every tier).
 template <Shader S, int N>
@@ -195,18 +145,20 @@ TierLoops<S, N> tier_loops_for(SpanTier tier) {
 #if defined(__x86_64__)
     switch (tier) {
     case SpanTier::avx512:
-        return {shade_vertices_avx512<S, N>, set_up_range_avx512<S, N>,
-                rasterize_binned_avx512<S, N>, shade_won_binned_avx512<S, N>};
+        return {AtTier<&run_vertex_stage<S>>::avx512, AtTier<&set_up_range<S, N>>::avx512,
+                AtTier<&rasterize_binned<8, S, N>>::avx512,
+                AtTier<&shade_won_binned<8, S, N>>::avx512};
     case SpanTier::avx2:
-        return {shade_vertices_avx2<S, N>, set_up_range_avx2<S, N>, rasterize_binned_avx2<S, N>,
-                shade_won_binned_avx2<S, N>};
+        return {AtTier<&run_vertex_stage<S>>::avx2, AtTier<&set_up_range<S, N>>::avx2,
+                AtTier<&rasterize_binned<8, S, N>>::avx2, AtTier<&shade_won_binned<8, S, N>>::avx2};
     case SpanTier::baseline:
         break;
     }
 #endif
     (void)tier;
-    return {shade_vertices_baseline<S, N>, set_up_range_baseline<S, N>,
-            rasterize_binned_baseline<S, N>, shade_won_binned_baseline<S, N>};
+    return {AtTier<&run_vertex_stage<S>>::baseline, AtTier<&set_up_range<S, N>>::baseline,
+            AtTier<&rasterize_binned<4, S, N>>::baseline,
+            AtTier<&shade_won_binned<4, S, N>>::baseline};
 }
 
 } // namespace brougham::raster::detail
