@@ -86,27 +86,32 @@ struct BinnedTriangles {
     const std::uint32_t* last;
 };
 
-// Each loop unpacks every binned triangle over one set-up triangle whose unread planes stay
-// zero (raster/detail/packed_triangle.hpp).
-template <int W, Shader S, int N>
-void rasterize_binned(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
-                      TileTask& task) {
+// Calls f(tri) for every binned triangle in bin order, each unpacked over one set-up triangle
+// whose unread planes stay zero (raster/detail/packed_triangle.hpp).
+template <int N, class F>
+void for_each_unpacked(const BinnedTriangles& bin, F&& f) {
     SetupTriangle<N> tri{};
     for (const std::uint32_t* t = bin.first; t != bin.last; ++t) {
         unpack(bin.range->record(*t), *bin.layout, tri);
-        rasterize_in_tile<W>(shader, tri, task.rect, settings, task.target, task.fragments);
+        f(tri);
     }
+}
+
+template <int W, Shader S, int N>
+void rasterize_binned(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
+                      TileTask& task) {
+    for_each_unpacked<N>(bin, [&](const SetupTriangle<N>& tri) {
+        rasterize_in_tile<W>(shader, tri, task.rect, settings, task.target, task.fragments);
+    });
 }
 
 // Deferred shading's second pass: each triangle takes the id task.next_id++, as in the first.
 template <int W, Shader S, int N>
 void shade_won_binned(const S& shader, const DrawSettings& settings, const BinnedTriangles& bin,
                       TileTask& task) {
-    SetupTriangle<N> tri{};
-    for (const std::uint32_t* t = bin.first; t != bin.last; ++t) {
-        unpack(bin.range->record(*t), *bin.layout, tri);
+    for_each_unpacked<N>(bin, [&](const SetupTriangle<N>& tri) {
         shade_won_in_tile_1x<W>(shader, tri, task.won->of(task.next_id++), settings, task.target);
-    }
+    });
 }
 
 template <Shader S, int N>
