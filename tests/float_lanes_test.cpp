@@ -1,6 +1,7 @@
 // FloatLanes (raster/float_lanes.hpp) against plain floats: lane i of every operation must have
 // the bits of the same operation on lane i's floats, for ordinary values and for the ones where
-// a careless SIMD form differs (NaN, ±0, ±∞, subnormals), at both span widths.
+// a careless SIMD form differs (NaN, ±0, ±∞, subnormals), at both span widths; and the pixel
+// centres of a span that the pixel stage forms with them.
 
 #include <algorithm>
 #include <bit>
@@ -13,7 +14,9 @@
 
 #include <gtest/gtest.h>
 
+#include "brougham/image/image.hpp"
 #include "brougham/raster/float_lanes.hpp"
+#include "brougham/raster/pixel_stage.hpp"
 
 namespace brougham::raster {
 namespace {
@@ -125,6 +128,23 @@ TYPED_TEST(FloatLanesTest, LanesAreSetStoredAndBroadcastOneByOne) {
     lanes.store(stored);
     for (int i = 0; i < W; ++i) EXPECT_EQ(stored[i], float(i) * 1.5f);
     EXPECT_EQ(stored[W], 42.0f) << "store writes W floats, no more";
+}
+
+TYPED_TEST(FloatLanesTest, LaneIndexHoldsEachLanesIndex) {
+    constexpr int W = TypeParam::value;
+    const FloatLanes<W> index = FloatLanes<W>::lane_index();
+    for (int i = 0; i < W; ++i) EXPECT_EQ(bits_of(index[i]), bits_of(float(i)));
+}
+
+// The span's pixel centres from one broadcast (pixel_stage.hpp) are float(x0 + i) + 0.5f, bit for
+// bit, for every span of the widest frame.
+TYPED_TEST(FloatLanesTest, SpanCentresAreEachPixelsCentre) {
+    constexpr int W = TypeParam::value;
+    for (int x0 = 0; x0 < max_image_side; ++x0) {
+        const FloatLanes<W> centres = span_centres<W>(x0);
+        for (int i = 0; i < W; ++i)
+            ASSERT_EQ(bits_of(centres[i]), bits_of(float(x0 + i) + 0.5f)) << x0 << " + " << i;
+    }
 }
 
 } // namespace

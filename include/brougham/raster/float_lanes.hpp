@@ -74,6 +74,13 @@ public:
     }
     void store(float* p) const { std::memcpy(p, &v_, sizeof v_); }
 
+    // Lane i holds float(i).
+    static FloatLanes lane_index() {
+        FloatLanes r;
+        for (int i = 0; i < W; ++i) r.v_[i] = float(i);
+        return r;
+    }
+
     float operator[](int i) const { return v_[i]; }
     void set(int i, float x) { v_[i] = x; }
 

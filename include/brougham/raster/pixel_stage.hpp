@@ -142,12 +142,12 @@ FloatLanes<W> depth_lanes_at(const SetupTriangle<N>& tri, const FloatLanes<W>& x
     return select(1.0f < at_least_0, 1.0f, at_least_0);                 // std::min(…, 1)
 }
 
-// The pixel centres x0 + i + 0.5 of a span.
+// The pixel centres x0 + i + 0.5 of a span: float(x0 + i) + 0.5f, formed as (float(x0) + 0.5f)
+// + float(i) from one broadcast. Every partial sum is a multiple of 0.5 below 2^23 (frames are
+// at most max_image_side wide), so exact, and both forms give the same bits.
 template <int W>
 FloatLanes<W> span_centres(int x0) {
-    FloatLanes<W> x;
-    for (int i = 0; i < W; ++i) x.set(i, float(x0 + i) + 0.5f);
-    return x;
+    return FloatLanes<W>(float(x0) + 0.5f) + FloatLanes<W>::lane_index();
 }
 
 // Step 1: counts the covered lanes' fragments and overdraw and tests their depth at the pixel
