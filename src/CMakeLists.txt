@@ -104,6 +104,6 @@ target_link_libraries(brougham_cli
 target_include_directories(brougham_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The executable: the command line with the built-in shaders.
-add_executable(brougham main.cpp)
+add_executable(brougham main.cpp huge_page_allocation.cpp)
 target_link_libraries(brougham PRIVATE brougham_cli brougham_warnings)
 set_target_properties(brougham PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
