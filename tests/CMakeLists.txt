@@ -15,7 +15,8 @@ set(BROUGHAM_MODELS_DIR "${models_dir_default}" CACHE PATH
 # One GoogleTest binary for every unit test (tests/*_test.cpp).
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
                                          ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_executable(brougham_tests ${unit_sources})
+# With the executable's operator new (src/huge_page_allocation.cpp), which its test checks.
+add_executable(brougham_tests ${unit_sources} ${PROJECT_SOURCE_DIR}/src/huge_page_allocation.cpp)
 target_link_libraries(brougham_tests PRIVATE brougham_core brougham_warnings GTest::gtest_main
                                              tinyobjloader::tinyobjloader PkgConfig::OIIO
                                              nlohmann_json::nlohmann_json)
