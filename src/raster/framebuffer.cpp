@@ -23,13 +23,17 @@ std::uint64_t Framebuffer::byte_count(int width, int height, int samples) {
            pixels * sizeof(std::uint32_t);
 }
 
+void check_frame_size(int width, int height, int samples) {
+    if (width < 1 || height < 1 || width > max_image_side || height > max_image_side)
+        throw std::invalid_argument("frame size out of range");
+    if (samples != 1 && samples != 4) throw std::invalid_argument("samples must be 1 or 4");
+}
+
 Framebuffer::Framebuffer(int width, int height, int samples)
     : width_(width)
     , height_(height)
     , samples_(samples) {
-    if (width < 1 || height < 1 || width > max_image_side || height > max_image_side)
-        throw std::invalid_argument("framebuffer size out of range");
-    if (samples != 1 && samples != 4) throw std::invalid_argument("samples must be 1 or 4");
+    check_frame_size(width, height, samples);
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
     colors_.resize(pixels * std::size_t(samples));
     depths_.resize(pixels * std::size_t(samples));

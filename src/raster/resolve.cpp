@@ -328,12 +328,7 @@ std::size_t resolve_outputs(const Framebuffer& fb, const FrameOutputs& outputs, 
 }
 
 void size_outputs(const FrameSpec& spec, const FrameOutputs& outputs) {
-    // The bound on set-up's fixed-point coordinates (raster/fixed_point.hpp) takes this.
-    if (spec.width < 1 || spec.height < 1 || spec.width > max_image_side ||
-        spec.height > max_image_side)
-        throw std::invalid_argument("frame size out of range");
-    if (spec.samples != 1 && spec.samples != 4)
-        throw std::invalid_argument("frame samples must be 1 or 4");
+    check_frame_size(spec.width, spec.height, spec.samples);
     const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
     if (outputs.framebuffer && (outputs.framebuffer->width() != spec.width ||
                                 outputs.framebuffer->height() != spec.height ||

@@ -14,6 +14,11 @@
 
 namespace brougham {
 
+// Throws std::invalid_argument unless width and height are in [1, max_image_side] and samples
+// is 1 or 4: the frames the rasterizers draw (set-up's fixed-point bound, raster/fixed_point.hpp,
+// takes the size).
+void check_frame_size(int width, int height, int samples);
+
 class Framebuffer {
 public:
     // samples is 1 or 4; width and height in [1, max_image_side]. Throws std::invalid_argument
