@@ -45,9 +45,8 @@ void advise_huge_pages(void* block, std::size_t bytes) {
 } // namespace
 
 // The default operator new[] and the nothrow forms call this one, and the default operator
-// delete frees with std::free: the pair stays matched.
-// Like the standard one, a failed allocation calls the new-handler, if one is set, and tries
-// again.
+// delete frees with std::free: the pair stays matched. Like the standard one, a failed
+// allocation calls the new-handler, if one is set, and tries again.
 void* operator new(std::size_t bytes) {
     for (;;) {
         if (void* block = std::malloc(bytes != 0 ? bytes : 1)) {
